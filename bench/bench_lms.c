@@ -18,6 +18,7 @@
 
 #include "aems/lms.h"
 #include "../tests/lms_exact.h"
+#include "../tests/lms_rk45.h"
 
 #define BATCHES 7
 #define PAPER_S_PER_RUN 25e-3
@@ -57,6 +58,15 @@ static double history_error(const aems_lms_result *r, const lms_exact_result *x)
     return worst;
 }
 
+/* the same for the RK45 reproduction of the paper's approach */
+static double rk45_history_error(const lms_rk45_result *r, const lms_exact_result *x)
+{
+    double worst = 0.0;
+    for (size_t k = 0; k < r->n_y && k < x->n_y; k++)
+        worst = fmax(worst, fmax(fabs(r->y[k][0] - x->y[k][0]), fabs(r->y[k][1] - x->y[k][1])));
+    return worst;
+}
+
 typedef struct config {
     const char *name;
     double rtol;
@@ -72,7 +82,10 @@ int main(int argc, char **argv)
         n = 1;
     static const config cfgs[] = {
         {"Adams rtol 1e-3, metrics only (the paper's tolerance)", 1e-3, AEMS_LMS_ADAMS, 0, 0.0},
+        {"Adams rtol 3e-4, metrics only", 3e-4, AEMS_LMS_ADAMS, 0, 0.0},
         {"Adams rtol 1e-4, metrics only", 1e-4, AEMS_LMS_ADAMS, 0, 0.0},
+        {"Adams rtol 3e-5, metrics only", 3e-5, AEMS_LMS_ADAMS, 0, 0.0},
+        {"Adams rtol 1e-5, metrics only", 1e-5, AEMS_LMS_ADAMS, 0, 0.0},
         {"Adams rtol 1e-6, metrics only", 1e-6, AEMS_LMS_ADAMS, 0, 0.0},
         {"Adams rtol 1e-6, a1 at 10 kHz", 1e-6, AEMS_LMS_ADAMS, 0, 1e-4},
         {"Adams rtol 1e-8, metrics only", 1e-8, AEMS_LMS_ADAMS, 0, 0.0},
@@ -82,6 +95,10 @@ int main(int argc, char **argv)
         {"Adams rtol 1e-10, history 10 kHz", 1e-10, AEMS_LMS_ADAMS, 1, 0.0},
         {"BDF rtol 1e-6, metrics only", 1e-6, AEMS_LMS_BDF, 0, 0.0},
         {"BDF rtol 1e-9, metrics only", 1e-9, AEMS_LMS_BDF, 0, 0.0},
+        {"Taylor rtol 1e-10 (default), metrics", 1e-10, AEMS_LMS_TAYLOR, 0, 0.0},
+        {"Taylor rtol 1e-10, a1 at 10 kHz (sweep)", 1e-10, AEMS_LMS_TAYLOR, 0, 1e-4},
+        {"Taylor rtol 1e-10, history 10 kHz", 1e-10, AEMS_LMS_TAYLOR, 1, 0.0},
+        {"Taylor rtol 1e-13 (16-digit series)", 1e-13, AEMS_LMS_TAYLOR, 0, 0.0},
     };
     const int ncfg = (int)(sizeof cfgs / sizeof cfgs[0]);
     aems_lms_solver *s;
@@ -133,6 +150,32 @@ int main(int argc, char **argv)
                "%ld segments, %zu events, energy balance %.1e\n",
                t_exact * 1e6, t_exact_hist * 1e6, ex.segments, ex.n_events,
                ex.metrics.energy_balance_rel);
+        /* the paper's approach, reproduced in C (tests/lms_rk45.c): its accuracy is the bar */
+        lms_rk45_result rk;
+        int nrk = 4 * n;
+        for (int b = 0; b < BATCHES; b++) {
+            double t0 = cpu_now();
+            for (int i = 0; i < nrk; i++)
+                if (lms_rk45_run(&c, 1e-3, 1e-3, 0.0, &rk) != 0) {
+                    fprintf(stderr, "bench_lms: RK45 failed\n");
+                    return 1;
+                }
+            times[b] = (cpu_now() - t0) / nrk;
+        }
+        double t_rk = median(times, BATCHES);
+        if (lms_rk45_run(&c, 1e-3, 1e-3, 1e-4, &rk) != 0)
+            return 1;
+        double rk_err[3] = {rk45_history_error(&rk, &ex),
+                            fabs(rk.metrics.x1_max_m - ex.metrics.x1_max_m),
+                            fabs(rk.metrics.t_full_s[1] - ex.metrics.t_full_s[1])};
+        printf("paper's approach (RK45 as solve_ivp, rtol = atol = 1e-3) in C: %.1f us/run, %ld "
+               "steps, %ld RHS, %ld events; max|dx| %.2e m, dx1max %.2e m, dtfull2 %.2e s "
+               "(in Python: about %.0f ms/run)\n",
+               t_rk * 1e6, rk.steps, rk.rhs_evals, rk.events, rk_err[0], rk_err[1], rk_err[2],
+               PAPER_S_PER_RUN * 1e3);
+        lms_rk45_free(&rk);
+        int best = -1;
+        double best_t = INFINITY;
         printf("%-38s %9s %9s %7s %7s %10s %10s %10s %8s %8s\n", "configuration", "us/run",
                "runs/s", "steps", "RHS", "max|dx| m", "dx1max m", "dtfull2 s", "paper/x", "x/exact");
         for (int k = 0; k < ncfg; k++) {
@@ -142,13 +185,15 @@ int main(int argc, char **argv)
             o.method = cfgs[k].method;
             o.record_history = cfgs[k].history;
             o.a1_dt_s = cfgs[k].a1_dt_s;
+            /* a configuration that fails (loose CVODE tolerances can chatter) is reported */
+            if (aems_lms_solver_run(s, &c, &o, &r, &err) != AEMS_OK) {
+                printf("%-38s failed: %.160s\n", cfgs[k].name, err.message);
+                continue;
+            }
             for (int b = 0; b < BATCHES; b++) {
                 double t0 = cpu_now();
                 for (int i = 0; i < n; i++)
-                    if (aems_lms_solver_run(s, &c, &o, &r, &err) != AEMS_OK) {
-                        fprintf(stderr, "bench_lms: %s\n", err.message);
-                        return 1;
-                    }
+                    aems_lms_solver_run(s, &c, &o, &r, &err);
                 times[b] = (cpu_now() - t0) / n;
             }
             double t = median(times, BATCHES);
@@ -164,7 +209,19 @@ int main(int argc, char **argv)
                    fabs(r.metrics.x1_max_m - ex.metrics.x1_max_m),
                    fabs(r.metrics.t_full_s[1] - ex.metrics.t_full_s[1]), PAPER_S_PER_RUN / t,
                    t / t_exact);
+            /* at the paper's accuracy: every error at most the RK45's */
+            if (ex_hist <= rk_err[0] && fabs(r.metrics.x1_max_m - ex.metrics.x1_max_m) <= rk_err[1] &&
+                fabs(r.metrics.t_full_s[1] - ex.metrics.t_full_s[1]) <= rk_err[2] && t < best_t &&
+                !cfgs[k].history && cfgs[k].a1_dt_s == 0.0) {
+                best = k;
+                best_t = t;
+            }
         }
+        if (best >= 0)
+            printf("fastest at equal or better accuracy than the paper's approach: %s, %.1f us/run "
+                   "= %.0fx faster than %.0f ms (goal >= 200x), %.2fx the exact reference\n",
+                   cfgs[best].name, best_t * 1e6, PAPER_S_PER_RUN / best_t, PAPER_S_PER_RUN * 1e3,
+                   best_t / t_exact);
         lms_exact_free(&ex);
     }
     /* the sweep's budget: 1e6 runs of the Table 2 case, metrics + a1 at 10 kHz, 2 threads,

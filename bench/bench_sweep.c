@@ -48,7 +48,7 @@ static double median(double *v, size_t n)
 }
 
 /* Time per point of each part, on `samples` points spread over the grid. */
-static int breakdown(size_t samples, double rtol)
+static int breakdown(size_t samples, double rtol, int method)
 {
     aems_lms_solver *s;
     aems_error err;
@@ -62,6 +62,7 @@ static int breakdown(size_t samples, double rtol)
     aems_lms_options_default(&with_a1);
     with_a1.record_history = 0;
     with_a1.rtol = rtol;
+    with_a1.method = method;
     with_a1.a1_dt_s = 1e-4;
     metrics_only = with_a1;
     metrics_only.a1_dt_s = 0.0;
@@ -109,9 +110,9 @@ static int breakdown(size_t samples, double rtol)
     }
     if (ok) {
         double mm = median(t_m, ok), ma = median(t_a1, ok), mf = median(t_f, ok);
-        printf("rtol %g, per point, thread CPU time (median of %zu): LMS metrics-only %.1f us, LMS + a1 at 10 kHz %.1f "
-               "us, CFC 60 + 3 ms clip %.1f us; CVODE steps %.0f, events %.0f\n",
-               rtol, ok, 1e6 * mm, 1e6 * ma, 1e6 * mf, median(steps, ok), median(events, ok));
+        printf("%s rtol %g, per point, thread CPU time (median of %zu): LMS metrics-only %.1f us, LMS + a1 at 10 kHz %.1f "
+               "us, CFC 60 + 3 ms clip %.1f us; steps %.0f, events %.0f\n",
+               method == AEMS_LMS_TAYLOR ? "Taylor" : "CVODE Adams", rtol, ok, 1e6 * mm, 1e6 * ma, 1e6 * mf, median(steps, ok), median(events, ok));
         if (n_fail)
             printf("failed runs: %zu of %zu, mean %.1f us each\n", n_fail, samples,
                    1e6 * t_fail / (double)n_fail);
@@ -182,7 +183,8 @@ int main(int argc, char **argv)
         aems_sweep_result_free(&res);
     }
     aems_sweep_config_free(&cfg);
-    if (breakdown(2000, cfg.lms.rtol) != 0 || breakdown(2000, 1e-6) != 0)
+    if (breakdown(2000, 1e-10, AEMS_LMS_TAYLOR) != 0 || breakdown(2000, 1e-10, AEMS_LMS_ADAMS) != 0 ||
+        breakdown(2000, 1e-6, AEMS_LMS_ADAMS) != 0)
         return 3;
     return 0;
 }

@@ -15,8 +15,8 @@ static void usage(FILE *out)
 {
     fprintf(out,
             "usage: aems lms [--r R] [--gamma G] [--v0 V] [--rho RHO] [--m1 M] [--lc1 L]\n"
-            "                [--lc2 L] [--e E] [--t-end T] [--rtol TOL] [--dt DT] [--json]\n"
-            "                [--csv FILE]\n"
+            "                [--lc2 L] [--e E] [--t-end T] [--rtol TOL] [--method M]\n"
+            "                [--dt DT] [--json] [--csv FILE]\n"
             "Simulate one LMS crash case (2DOF model, CVODE). Defaults: the paper's validation\n"
             "case (Table 4: V0 10 m/s, m1 820 kg, rho 0.25, Lc 0.35/0.75 m, gamma 1.2, r 1.6)\n"
             "with e = 0.5 and t_end = 0.2 s.\n"
@@ -30,6 +30,8 @@ static void usage(FILE *out)
             "  --e E        restitution at full crush, 0..1\n"
             "  --t-end T    simulated time (s)\n"
             "  --rtol TOL   CVODE relative tolerance (default 1e-10)\n"
+            "  --method M   adams (CVODE Adams, default), bdf (CVODE BDF) or taylor (aems's\n"
+            "               exact-flow Taylor series, no CVODE; rtol sets its truncation)\n"
             "  --dt DT      CSV output interval (s, default 1e-4; events are always rows)\n"
             "  --json       print one JSON object instead of the summary\n"
             "  --csv FILE   write the time history (t, x, v, a, F, energies, modes) as CSV\n");
@@ -125,7 +127,9 @@ static cJSON *result_json(const aems_lms_case *c, const aems_lms_options *opt,
     cJSON_AddNumberToObject(so, "events", (double)r->stats.events);
     cJSON_AddNumberToObject(so, "reinits", (double)r->stats.reinits);
     cJSON_AddNumberToObject(so, "rtol", opt->rtol);
-    cJSON_AddStringToObject(so, "method", opt->method == AEMS_LMS_BDF ? "BDF" : "Adams");
+    cJSON_AddStringToObject(so, "method", opt->method == AEMS_LMS_BDF      ? "BDF"
+                                          : opt->method == AEMS_LMS_TAYLOR ? "Taylor"
+                                                                           : "Adams");
     cJSON *ev = cJSON_AddArrayToObject(root, "events");
     for (size_t i = 0; i < r->n_events; i++) {
         const aems_lms_event *e = &r->events[i];
@@ -256,6 +260,11 @@ int aems_cli_lms(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
             }
             csv = v;
+            i++;
+            continue;
+        } else if (!strcmp(a, "--method")) {
+            if (cli_parse_method(a, v, &opt.method) != 0)
+                return AEMS_EXIT_INPUT;
             i++;
             continue;
         } else if (!strcmp(a, "--r")) dst = &c.r;

@@ -103,6 +103,38 @@ struct _SUNContext;
 struct _generic_SUNNonlinearSolver *lms_nls_new(const lms_model *m, struct _generic_N_Vector *tmpl,
                                                 struct _SUNContext *ctx);
 
+/* How the run loop (lms_sim.c) drives an integrator between events: CVODE (lms_sim.c) or the
+ * exact-flow Taylor series (lms_taylor.c). The model's modes and roots are set before
+ * restart; advance moves to the next return: a step, a root, or t_end. */
+enum { LMS_ADV_STEP = 0, LMS_ADV_ROOT = 1, LMS_ADV_END = 2 };
+typedef struct lms_integrator {
+    void *ctx;
+    int (*restart)(void *ctx, double t, const double *y);          /* 0, or a flag < 0 */
+    int (*advance)(void *ctx, double *t, double *y, int *rootsfound); /* LMS_ADV_*, or < 0 */
+    int (*interp)(void *ctx, double t, double *y);                  /* 0, or -1 */
+    void (*add_stats)(void *ctx, aems_lms_stats *st);               /* the segment's counts */
+    char *(*flag_name)(int flag);              /* malloc'ed name of a failure flag, or NULL */
+    const char *const *what;                   /* what failed, set by the callbacks */
+} lms_integrator;
+
+/* lms_taylor.c: the exact-flow Taylor integrator (AEMS_LMS_TAYLOR). Its state lives in an
+ * lms_taylor (no allocation); lms_taylor_integrator fills the callbacks for the run loop. */
+typedef struct lms_taylor {
+    const lms_model *m;
+    double rtol, t_end;
+    long max_steps;
+    double t, y[4];      /* where the next step starts */
+    double omega;        /* bound of the segment's fastest angular frequency (rad/s) */
+    double t0, h;        /* the last step: start and length */
+    double e[32][4];     /* its series: y(t0 + s h) = sum_k e[k] s^k */
+    int n;               /* terms */
+    int masked[LMS_NG];  /* roots returned at t: not again at the same instant */
+    long steps, terms, root_evals, seg_steps;
+    const char *what;    /* what failed, for the message */
+} lms_taylor;
+void lms_taylor_integrator(lms_taylor *tl, const lms_model *m, const aems_lms_options *o,
+                           double t_end, lms_integrator *out);
+
 /* lms_metrics.c */
 void lms_metrics_begin(aems_lms_metrics *mt, const lms_model *m);
 void lms_metrics_point(aems_lms_metrics *mt, const lms_model *m, double t, const double *y);

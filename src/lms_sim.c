@@ -45,6 +45,14 @@ struct aems_lms_solver {
     int nrt;                   /* ... and those of the current run's memory */
     double rtol;               /* the current run's rtol (ewt) */
     char cv_msg[320];          /* last message of CVODE's error handler */
+    /* the current run's CVODE adapter (lms_integrator) */
+    void *cv_mem;
+    int cv_method;             /* index of cv_mem in mem[] */
+    int cv_task;               /* CV_ONE_STEP with uniform samples to emit, else CV_NORMAL */
+    long cv_seg_calls, cv_max_steps;
+    double t_end;
+    const char *what;          /* what failed, for the message */
+    lms_taylor taylor;         /* AEMS_LMS_TAYLOR */
 };
 
 void aems_lms_options_default(aems_lms_options *o)
@@ -231,6 +239,7 @@ static int ensure_method(aems_lms_solver *s, int method, aems_error *err)
 /* Everything the event callback and the sampling need during one run. */
 typedef struct run_ctx {
     aems_lms_solver *s;
+    const lms_integrator *in;
     const aems_lms_case *c;
     const aems_lms_options *o;
     aems_lms_result *res;
@@ -429,9 +438,9 @@ static void series_eval(const state_series *ss, double s, double *y)
 }
 
 /* The state at tk (t_lo <= tk <= t_hi) into yv: from the series, built on first use in this
- * step, or with CVodeGetDky when the series does not converge. 0, or -1 if CVODE fails. */
-static int state_at(run_ctx *rc, void *mem, state_series *ss, double tk, double t_hi,
-                    const double *y_hi, N_Vector yv)
+ * step, or from the integrator's interpolant when the series does not converge. 0, or -1. */
+static int state_at(run_ctx *rc, state_series *ss, double tk, double t_hi, const double *y_hi,
+                    N_Vector yv)
 {
     if (ss->n == 0)
         series_build(ss, &rc->s->model, y_hi, fabs(t_hi - rc->t_last), rc->o->rtol);
@@ -439,13 +448,13 @@ static int state_at(run_ctx *rc, void *mem, state_series *ss, double tk, double 
         series_eval(ss, fmin(tk, t_hi) - t_hi, N_VGetArrayPointer(yv));
         return 0;
     }
-    return CVodeGetDky(mem, fmin(tk, t_hi), 0, yv) == CV_SUCCESS ? 0 : -1;
+    return rc->in->interp(rc->in->ctx, fmin(tk, t_hi), N_VGetArrayPointer(yv));
 }
 
 /* Emit the uniform samples (history and a1 array) with t_k < t_hi (or <= when inclusive) of
  * the step CVODE just returned: the history from the state series, the a1 array from the
  * series of a1 alone (one component: cheaper); y_hi is the state at t_hi. */
-static int emit_uniform(run_ctx *rc, void *mem, double t_hi, const double *y_hi, int inclusive)
+static int emit_uniform(run_ctx *rc, double t_hi, const double *y_hi, int inclusive)
 {
     const aems_lms_options *o = rc->o;
     N_Vector yv = rc->s->tmp;
@@ -458,7 +467,7 @@ static int emit_uniform(run_ctx *rc, void *mem, double t_hi, const double *y_hi,
             double tk = (double)rc->next_out * o->output_dt_s;
             if (tk > rc->c->t_end_s * (1.0 + 1e-12) || tk > t_hi || (!inclusive && tk >= t_hi))
                 break;
-            if (state_at(rc, mem, &ss, tk, t_hi, y_hi, yv) != 0)
+            if (state_at(rc, &ss, tk, t_hi, y_hi, yv) != 0)
                 return -1;
             add_sample(rc, tk, yy, 0);
             rc->next_out++;
@@ -474,7 +483,7 @@ static int emit_uniform(run_ctx *rc, void *mem, double t_hi, const double *y_hi,
                 tk = (double)rc->next_a1 * o->a1_dt_s;
                 if (rc->next_a1 >= res->cap_a1 || tk > t_hi || (!inclusive && tk >= t_hi))
                     break;
-                if (state_at(rc, mem, &ss, tk, t_hi, y_hi, yv) != 0)
+                if (state_at(rc, &ss, tk, t_hi, y_hi, yv) != 0)
                     return -1;
                 double a1, a2;
                 lms_model_accel(m, yy, &a1, &a2);
@@ -486,8 +495,11 @@ static int emit_uniform(run_ctx *rc, void *mem, double t_hi, const double *y_hi,
     return 0;
 }
 
-static void add_stats(aems_lms_stats *st, void *mem)
+/* --- CVODE as an lms_integrator --- */
+
+static void cv_add_stats(void *ctx, aems_lms_stats *st)
 {
+    void *mem = ((aems_lms_solver *)ctx)->cv_mem;
     long v = 0;
     if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS)
         st->steps += v;
@@ -497,17 +509,18 @@ static void add_stats(aems_lms_stats *st, void *mem)
         st->root_evals += v;
 }
 
-/* (Re)start CVODE at t from y with the root functions of the current modes. */
-static int restart(run_ctx *rc, void *mem, double t, const double *y, int first)
+/* (Re)start CVODE at t from y with the root functions of the current modes (armed). */
+static int cv_restart(void *ctx, double t, const double *y)
 {
-    aems_lms_solver *s = rc->s;
+    aems_lms_solver *s = ctx;
+    void *mem = s->cv_mem;
     double *yv = N_VGetArrayPointer(s->y);
     memcpy(yv, y, 4 * sizeof *yv);
-    lms_arm_roots(&s->model, y);
-    int n = s->model.n_live, *nmem = &s->nrt_mem[rc->o->method];
+    int n = s->model.n_live, *nmem = &s->nrt_mem[s->cv_method];
     int dirs[LMS_NG];
     for (int i = 0; i < n; i++)
         dirs[i] = s->model.roots[i].dir;
+    s->what = "CVodeReInit failed";
     int f = CVodeReInit(mem, t, s->y);
     if (f == CV_SUCCESS && n != *nmem) { /* CVODE reallocates its root arrays */
         *nmem = 0;
@@ -521,7 +534,56 @@ static int restart(run_ctx *rc, void *mem, double t, const double *y, int first)
     if (f == CV_SUCCESS)
         f = CVodeSetRootDirection(mem, dirs);
     if (f == CV_SUCCESS)
-        f = CVodeSetStopTime(mem, rc->c->t_end_s);
+        f = CVodeSetStopTime(mem, s->t_end);
+    s->cv_seg_calls = 0;
+    return f == CV_SUCCESS ? 0 : (f < 0 ? f : -1);
+}
+
+/* To CVODE's next return: one internal step when samples are emitted, else the next root or
+ * t_end (max_steps applies per segment either way). */
+static int cv_advance(void *ctx, double *t, double *y, int *rootsfound)
+{
+    aems_lms_solver *s = ctx;
+    double tret = *t;
+    s->what = "CVODE failed";
+    int f = CVode(s->cv_mem, s->t_end, s->y, &tret, s->cv_task);
+    *t = tret;
+    if (f < 0)
+        return f;
+    if (s->cv_task == CV_ONE_STEP && ++s->cv_seg_calls > s->cv_max_steps)
+        return CV_TOO_MUCH_WORK;
+    memcpy(y, N_VGetArrayPointer(s->y), 4 * sizeof *y);
+    if (f == CV_ROOT_RETURN) {
+        memset(rootsfound, 0, LMS_NG * sizeof *rootsfound); /* CVODE fills the live ones */
+        s->what = "CVodeGetRootInfo failed";
+        int g = CVodeGetRootInfo(s->cv_mem, rootsfound);
+        if (g != CV_SUCCESS)
+            return g < 0 ? g : -1;
+        return LMS_ADV_ROOT;
+    }
+    return (f == CV_TSTOP_RETURN || tret >= s->t_end) ? LMS_ADV_END : LMS_ADV_STEP;
+}
+
+static int cv_interp(void *ctx, double t, double *y)
+{
+    aems_lms_solver *s = ctx;
+    if (CVodeGetDky(s->cv_mem, t, 0, s->tmp) != CV_SUCCESS)
+        return -1;
+    memcpy(y, N_VGetArrayPointer(s->tmp), 4 * sizeof *y);
+    return 0;
+}
+
+/* CVODE's name of a return flag (malloc'ed, as CVodeGetReturnFlagName) */
+static char *cv_flag_name(int flag)
+{
+    return CVodeGetReturnFlagName(flag);
+}
+
+/* The segment bookkeeping of the run loop at a (re)start: work origins and the sample
+ * series origin; then the integrator's own restart. */
+static int restart(run_ctx *rc, double t, const double *y, int first)
+{
+    lms_arm_roots(&rc->s->model, y);
     if (!first)
         rc->res->stats.reinits++;
     for (int j = 0; j < 2; j++) {
@@ -529,7 +591,7 @@ static int restart(run_ctx *rc, void *mem, double t, const double *y, int first)
         rc->seg_w0[j] = rc->work[j];
     }
     rc->t_last = t;
-    return f;
+    return rc->in->restart(rc->in->ctx, t, y);
 }
 
 static int fail(run_ctx *rc, double t, const char *what, int flag, aems_error *err)
@@ -538,7 +600,7 @@ static int fail(run_ctx *rc, double t, const char *what, int flag, aems_error *e
     const lms_model *m = &rc->s->model;
     aems_lms_result *res = rc->res;
     res->n_history = res->n_events = res->n_a1 = 0;
-    const char *fname = flag ? CVodeGetReturnFlagName(flag) : NULL;
+    char *fname = flag && rc->in->flag_name ? rc->in->flag_name(flag) : NULL;
     int code = aems_error_set(
         err, AEMS_ESOLVER,
         "LMS: %s at t = %.9g s (%s%s%s) with k1 in %s, k2 in %s; case V0 = %g m/s, m1 = %g kg, "
@@ -547,7 +609,7 @@ static int fail(run_ctx *rc, double t, const char *what, int flag, aems_error *e
         aems_spring_mode_name(m->sp[0].mode), aems_spring_mode_name(m->sp[1].mode),
         c->v0_m_per_s, c->m1_kg, c->rho, c->gamma, c->r, c->e_restitution, c->spring[0].lc_m,
         c->spring[1].lc_m, c->t_end_s, rc->o->rtol);
-    free((void *)fname);
+    free(fname);
     return code;
 }
 
@@ -574,12 +636,59 @@ static int check_options(const aems_lms_options *o, const aems_lms_case *c, aems
                               o->a1_dt_s, c->t_end_s / o->a1_dt_s, c->t_end_s, LMS_MAX_SAMPLES);
     if (o->max_steps <= 0)
         return aems_error_set(err, AEMS_EINVAL, "LMS options: max_steps = %ld: need > 0", o->max_steps);
-    if (o->method != AEMS_LMS_ADAMS && o->method != AEMS_LMS_BDF)
-        return aems_error_set(err, AEMS_EINVAL, "LMS options: method = %d: need 0 (Adams) or 1 (BDF)", o->method);
+    if (o->method != AEMS_LMS_ADAMS && o->method != AEMS_LMS_BDF && o->method != AEMS_LMS_TAYLOR)
+        return aems_error_set(err, AEMS_EINVAL, "LMS options: method = %d: need 0 (Adams), 1 (BDF) or 2 (Taylor)", o->method);
     return AEMS_OK;
 }
 
 /* Tune and simulate one case over [0, t_end] (spec "State and motion", "Events", "Metrics"). */
+/* Set up CVODE for this run as the loop's integrator. */
+static int cvode_begin(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
+                       const aems_lms_result *out, lms_integrator *in, aems_error *err)
+{
+    int code = ensure_method(s, o->method, err);
+    if (code != AEMS_OK)
+        return code;
+    void *mem = s->mem[o->method];
+    s->cv_mem = mem;
+    s->cv_method = o->method;
+    s->cv_msg[0] = '\0';
+    if (o->method == AEMS_LMS_ADAMS) {
+        SUNNonlinearSolver want = o->rtol <= LMS_EXACT_NLS_RTOL ? s->nls_exact : s->nls;
+        if (want != s->nls_on) {
+            int fl = CVodeSetNonlinearSolver(mem, want);
+            if (fl != CV_SUCCESS)
+                return aems_error_set(err, AEMS_ESOLVER, "LMS solver: CVodeSetNonlinearSolver failed (flag %d)", fl);
+            s->nls_on = want;
+        }
+    }
+    const lms_model *m = &s->model;
+    double *av = N_VGetArrayPointer(s->atol);
+    double ax = o->rtol * o->atol_scale * m->lmax, avel = o->rtol * o->atol_scale * c->v0_m_per_s;
+    av[0] = av[1] = ax;
+    av[2] = av[3] = avel;
+    s->rtol = o->rtol;
+    s->t_end = c->t_end_s;
+    s->cv_max_steps = o->max_steps;
+    /* with uniform samples to emit, step by step (the series on each step); else CVODE
+     * runs to the next root or t_end on its own */
+    s->cv_task = (o->a1_dt_s > 0.0 || (o->record_history && o->output_dt_s > 0.0)) ? CV_ONE_STEP
+                                                                                 : CV_NORMAL;
+    int f = CVodeWFtolerances(mem, ewt_fn);
+    if (f == CV_SUCCESS)
+        f = CVodeSetMaxNumSteps(mem, o->max_steps);
+    if (f != CV_SUCCESS)
+        return aems_error_set(err, AEMS_ESOLVER, "LMS: CVODE setup failed (%d)", f);
+    (void)out;
+    *in = (lms_integrator){.ctx = s, .restart = cv_restart, .advance = cv_advance,
+                           .interp = cv_interp, .add_stats = cv_add_stats,
+                           .flag_name = cv_flag_name, .what = &s->what};
+    return AEMS_OK;
+}
+
+/* Tune and simulate one case over [0, t_end] (spec "State and motion", "Events", "Metrics"):
+ * the integrator (CVODE or the Taylor series) moves between returns; at a root the
+ * transitions and impacts are applied (lms_modes.c) and the integration restarts. */
 int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
                         aems_lms_result *out, aems_error *err)
 {
@@ -591,46 +700,29 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
         return code;
     if ((code = check_options(o, c, err)) != AEMS_OK)
         return code;
-    if ((code = ensure_method(s, o->method, err)) != AEMS_OK)
-        return code;
-    void *mem = s->mem[o->method];
-    s->cv_msg[0] = '\0';
-    if (o->method == AEMS_LMS_ADAMS) {
-        SUNNonlinearSolver want = o->rtol <= LMS_EXACT_NLS_RTOL ? s->nls_exact : s->nls;
-        if (want != s->nls_on) {
-            int fl = CVodeSetNonlinearSolver(mem, want);
-            if (fl != CV_SUCCESS)
-                return aems_error_set(err, AEMS_ESOLVER, "LMS solver: CVodeSetNonlinearSolver failed (flag %d)", fl);
-            s->nls_on = want;
-        }
-    }
     lms_model *m = &s->model;
     lms_model_init(m, c, &out->tuning);
+    lms_integrator in;
+    if (o->method == AEMS_LMS_TAYLOR)
+        lms_taylor_integrator(&s->taylor, m, o, c->t_end_s, &in);
+    else if ((code = cvode_begin(s, c, o, out, &in, err)) != AEMS_OK)
+        return code;
     lms_metrics_begin(&out->metrics, m);
-    run_ctx rc = {.s = s, .c = c, .o = o, .res = out};
+    run_ctx rc = {.s = s, .in = &in, .c = c, .o = o, .res = out};
     if (o->a1_dt_s > 0.0) {
         size_t n = (size_t)floor(c->t_end_s / o->a1_dt_s * (1.0 + 1e-12)) + 1;
         if (grow((void **)&out->a1_m_per_s2, &out->cap_a1, n, sizeof(double)))
             return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for %zu a1 samples", n);
         out->cap_a1 = n; /* the exact count wanted: emit_uniform stops there */
     }
-    double *av = N_VGetArrayPointer(s->atol);
-    double ax = o->rtol * o->atol_scale * m->lmax, avel = o->rtol * o->atol_scale * c->v0_m_per_s;
-    av[0] = av[1] = ax;
-    av[2] = av[3] = avel;
     double y[4] = {0.0, 0.0, c->v0_m_per_s, c->v0_m_per_s};
     double t = 0.0;
-    s->rtol = o->rtol;
-    int f = CVodeWFtolerances(mem, ewt_fn);
-    if (f == CV_SUCCESS)
-        f = CVodeSetMaxNumSteps(mem, o->max_steps);
-    if (f != CV_SUCCESS)
-        return fail(&rc, t, "CVODE setup failed", f, err);
+    int f;
     if (lms_settle(m, y, t, on_event, &rc) != AEMS_OK)
         return fail(&rc, t, "transitions do not settle", 0, err);
     lms_metrics_point(&out->metrics, m, t, y);
-    if ((f = restart(&rc, mem, t, y, 1)) != CV_SUCCESS)
-        return fail(&rc, t, "CVodeReInit failed", f, err);
+    if ((f = restart(&rc, t, y, 1)) != 0)
+        return fail(&rc, t, *in.what, f, err);
     if (o->record_history && o->output_dt_s <= 0.0)
         add_sample(&rc, t, y, 0);
     if (o->a1_dt_s > 0.0) { /* the t = 0 sample */
@@ -643,39 +735,25 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
         add_sample(&rc, t, y, 0);
         rc.next_out = 1;
     }
-    N_Vector yout = s->y;
-    /* with uniform samples to emit, step by step (CVodeGetDky on each step); else CVODE
-     * runs to the next root or t_end on its own */
-    int task = (o->a1_dt_s > 0.0 || (o->record_history && o->output_dt_s > 0.0)) ? CV_ONE_STEP
-                                                                                : CV_NORMAL;
     int rootsfound[LMS_NG];
-    long seg_calls = 0; /* CV_ONE_STEP calls in this segment: max_steps applies to them */
     for (;;) {
         double tret = t;
-        f = CVode(mem, c->t_end_s, yout, &tret, task);
-        if (f < 0) {
-            add_stats(&out->stats, mem);
-            return fail(&rc, tret, "CVODE failed", f, err);
+        int adv = in.advance(in.ctx, &tret, y, rootsfound);
+        if (adv < 0) {
+            in.add_stats(in.ctx, &out->stats);
+            return fail(&rc, tret, *in.what, adv, err);
         }
-        if (task == CV_ONE_STEP && ++seg_calls > o->max_steps) {
-            add_stats(&out->stats, mem);
-            return fail(&rc, tret, "CVODE failed", CV_TOO_MUCH_WORK, err);
-        }
-        memcpy(y, N_VGetArrayPointer(yout), sizeof y);
         int n_trans = 0;
-        if (f == CV_ROOT_RETURN) {
-            memset(rootsfound, 0, sizeof rootsfound); /* CVODE fills the live ones */
-            if (CVodeGetRootInfo(mem, rootsfound) != CV_SUCCESS)
-                return fail(&rc, tret, "CVodeGetRootInfo failed", 0, err);
+        if (adv == LMS_ADV_ROOT) {
             for (int i = 0; i < LMS_NG; i++)
                 if (rootsfound[i] && m->roots[i].kind != LMS_R_NONE && m->roots[i].kind < LMS_R_MET_DMAX)
                     n_trans++;
         }
-        if (emit_uniform(&rc, mem, tret, y, n_trans == 0) != 0)
-            return fail(&rc, tret, "CVodeGetDky failed", 0, err);
+        if (emit_uniform(&rc, tret, y, n_trans == 0) != 0)
+            return fail(&rc, tret, "interpolation of the samples failed", 0, err);
         rc.t_last = tret;
         lms_metrics_point(&out->metrics, m, tret, y);
-        if (f == CV_ROOT_RETURN) {
+        if (adv == LMS_ADV_ROOT) {
             for (int i = 0; i < LMS_NG; i++)
                 if (rootsfound[i] && m->roots[i].kind == LMS_R_MET_V1 &&
                     isnan(out->metrics.t_v1_zero_s))
@@ -683,7 +761,7 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
         }
         if (n_trans) {
             t = tret;
-            add_stats(&out->stats, mem);
+            in.add_stats(in.ctx, &out->stats);
             for (int j = 0; j < 2; j++)
                 rc.work[j] = work_at(&rc, j, y);
             double v1_before = y[2];
@@ -710,17 +788,16 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
             if (v1_before > 0.0 && y[2] <= 0.0 && isnan(out->metrics.t_v1_zero_s))
                 out->metrics.t_v1_zero_s = t;
             lms_metrics_point(&out->metrics, m, t, y);
-            if ((f = restart(&rc, mem, t, y, 0)) != CV_SUCCESS)
-                return fail(&rc, t, "CVodeReInit failed", f, err);
-            seg_calls = 0;
+            if ((f = restart(&rc, t, y, 0)) != 0)
+                return fail(&rc, t, *in.what, f, err);
             if (o->record_history) /* after restart: the work origin is the new segment's */
                 add_sample(&rc, t, y, 1);
             continue;
         }
-        if (f == CV_TSTOP_RETURN || tret >= c->t_end_s)
+        if (adv == LMS_ADV_END || tret >= c->t_end_s)
             break;
     }
-    add_stats(&out->stats, mem);
+    in.add_stats(in.ctx, &out->stats);
     for (int j = 0; j < 2; j++)
         rc.work[j] = work_at(&rc, j, y);
     if (o->record_history && (out->n_history == 0 || out->history[out->n_history - 1].t_s < c->t_end_s))

@@ -143,10 +143,10 @@ static void elastic_closed_form(double m1, double m2, double k1, double k2, doub
 }
 
 /* With gamma large the springs are so stiff that neither leaves Z1: up to the first event
- * (a spring coming unloaded to delta = 0, Z1 -> SEP) the motion is the closed form above. */
-static void test_elastic_closed_form(void **state)
+ * (a spring coming unloaded to delta = 0, Z1 -> SEP) the motion is the closed form above;
+ * with CVODE (Adams) and with the Taylor series. */
+static void elastic_closed_form_check(int method)
 {
-    (void)state;
     aems_lms_case c;
     aems_lms_case_preliminary(&c, 1.0, 200.0);
     c.v0_m_per_s = 2.0;
@@ -154,6 +154,7 @@ static void test_elastic_closed_form(void **state)
     aems_lms_options o;
     aems_lms_options_default(&o);
     o.output_dt_s = 1e-5;
+    o.method = method;
     aems_lms_result r;
     aems_lms_result_init(&r);
     run_ok(&c, &o, &r);
@@ -195,6 +196,13 @@ static void test_elastic_closed_form(void **state)
     }
     assert_abs(t1, 0.5 * (lo + hi), 1e-10, "first unloading time (s)");
     aems_lms_result_free(&r);
+}
+
+static void test_elastic_closed_form(void **state)
+{
+    (void)state;
+    elastic_closed_form_check(AEMS_LMS_ADAMS);
+    elastic_closed_form_check(AEMS_LMS_TAYLOR);
 }
 
 /* 1/2 m V0^2 = KE + W1 + W2 + impact losses to 1e-8 on a sweep of r, gamma, e. */

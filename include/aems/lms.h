@@ -147,23 +147,30 @@ typedef struct aems_lms_metrics {
 
 /* Solver statistics of one run. */
 typedef struct aems_lms_stats {
-    long steps;        /* CVODE internal steps, summed over segments */
-    long rhs_evals;    /* right-hand-side evaluations */
+    long steps;        /* CVODE internal steps (Taylor: series steps), summed over segments */
+    long rhs_evals;    /* right-hand-side evaluations (Taylor: series terms, one product with
+                        * the system matrix each) */
     long root_evals;   /* root-function evaluations */
     long events;       /* transitions applied */
-    long reinits;      /* CVodeReInit calls (segments - 1) */
+    long reinits;      /* restarts after events, CVodeReInit calls (segments - 1) */
 } aems_lms_stats;
 
-/* CVODE linear multistep method (aems_lms_options.method). The problem is not stiff:
- * Adams with the fixed-point nonlinear solver is the default (no Jacobian, no matrix). */
+/* Integration method (aems_lms_options.method). The problem is not stiff: CVODE's Adams
+ * with the fixed-point nonlinear solver is the default (no Jacobian, no matrix). TAYLOR is
+ * aems's own exact-flow integrator (no SUNDIALS): inside a mode combination the motion is
+ * linear with constant coefficients, so each step sums the Taylor series of the exact flow
+ * to rounding (terms below 1e-3 rtol, at most 1e-16) and locates the events on it; it
+ * reaches the exact reference's accuracy at a tenth of CVODE's cost, which the sweep
+ * uses (docs/lms-model.md, "Speed"). Same model, events, metrics and results otherwise. */
 typedef enum aems_lms_method {
     AEMS_LMS_ADAMS = 0, /* CV_ADAMS + SUNNonlinSol_FixedPoint */
-    AEMS_LMS_BDF = 1    /* CV_BDF + Newton with a dense matrix and the exact Jacobian */
+    AEMS_LMS_BDF = 1,   /* CV_BDF + Newton with a dense matrix and the exact Jacobian */
+    AEMS_LMS_TAYLOR = 2 /* exact-flow Taylor series steps, events on the series */
 } aems_lms_method;
 
 /* Integration options. */
 typedef struct aems_lms_options {
-    double rtol;           /* CVODE relative tolerance */
+    double rtol;           /* CVODE relative tolerance (Taylor: series truncation 1e-3 rtol) */
     double atol_scale;     /* absolute tolerance = rtol * atol_scale * (max Lc for x, V0 for v) */
     double output_dt_s;    /* history output interval; <= 0: events and end points only */
     int record_history;    /* 0: metrics only (fast path for sweeps) */
