@@ -27,7 +27,8 @@ static void usage(FILE *out)
             "  --v0 G         impact speed, m/s (default 10); springs re-tuned at every V0\n"
             "Case (default: the paper's Table 2 preliminary case):\n"
             "  --m1 KG (820)  --lc1 M (0.25)  --lc2 M (0.25)  --e E (0.5)  --t-end S (0.1)\n"
-            "  --rtol R       CVODE relative tolerance (default: aems lms's)\n"
+            "  --rtol R       relative tolerance (default: aems lms's, 1e-10)\n"
+            "  --method M     taylor (default: exact-flow series), adams or bdf (CVODE)\n"
             "Feasibility rules (point feasible when all hold):\n"
             "  --dr D               1: CM1 and still CM1 at r + D (default 0.1)\n"
             "  --k1-crush-max F     2: k1 crush below F Lc1 (default 1: no full crush)\n"
@@ -222,6 +223,11 @@ int aems_cli_sweep(int argc, char **argv)
         }
         if (num) {
             if (cli_parse_double(name, v, num))
+                goto out;
+            continue;
+        }
+        if ((v = opt_value(argc, argv, &i, "--method", &m)) || m) {
+            if (cli_parse_method("--method", v, &cfg.lms.method))
                 goto out;
             continue;
         }

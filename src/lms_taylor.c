@@ -3,7 +3,7 @@
  * the current modes (eq. 1 with the spring laws of the modes), so over a step of length h
  *   y(t + s h) = sum_k e_k s^k,  e_0 = y,  e_1 = h (A y + c),  e_(k+1) = h A e_k / (k + 1),
  * summed until the terms fall below 1e-3 rtol (at most 1e-16) of the largest: the flow to
- * rounding, with no error control to do. Steps are h omega <= 2 (omega bounds the fastest
+ * rounding, with no error control to do. Steps are h omega <= 1 (omega bounds the fastest
  * angular frequency of the segment). The root functions are affine in y, so along a step
  * each is the polynomial G(s) = w . y(s) + w0; a crossing in the root's direction is found
  * on a scan of the step (with a check of the extremum between two scan points, so that a
@@ -18,9 +18,13 @@
 
 #include "lms_internal.h"
 
-#define TL_THETA 2.0 /* largest h omega of a step */
+#ifndef TL_THETA
+#define TL_THETA 1.0 /* largest h omega of a step (measured: 0.5..1.5 alike, 2+ slower) */
+#endif
 #define TL_TERMS 32  /* most series terms (the size of lms_taylor.e) */
-#define TL_SCAN 4    /* scan intervals of a step for the root functions */
+#ifndef TL_SCAN
+#define TL_SCAN 2    /* scan intervals of a step for the root functions */
+#endif
 
 /* omega: sqrt of the largest row sum of the stiffness block of A plus that of its velocity
  * block, a bound of |eigenvalue| (the series' terms shrink like (h omega)^k / k!). */

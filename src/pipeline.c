@@ -112,6 +112,7 @@ int aems_pipeline_sweep_config(const aems_design *d, aems_sweep_config *cfg, aem
     memset(cfg, 0, sizeof *cfg);
     cfg->base = d->lms;
     cfg->lms = d->lms_options;
+    cfg->lms.method = AEMS_SWEEP_METHOD; /* the single runs keep the design's (CVODE) */
     cfg->lms.record_history = 1;
     const aems_design_criteria *c = &d->sweep.criteria;
     cfg->rules.dr = c->robust_dr;

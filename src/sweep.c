@@ -18,6 +18,7 @@ void aems_sweep_config_default(aems_sweep_config *c)
     aems_lms_case_preliminary(&c->base, 1.6, 1.2);
     aems_sweep_rules_default(&c->rules);
     aems_lms_options_default(&c->lms);
+    c->lms.method = AEMS_SWEEP_METHOD;
     c->cfc_class = 60.0;
     c->cfc_dt_s = 1e-4;
     c->clip_duration_s = 3e-3;

@@ -31,7 +31,9 @@ assert m["crash_mode"] == "CM1"
 # spec: "For gamma = 1.2, r = 1.6 the filtered peak is about 23.4 g"; the sweep's own value
 assert abs(m["peak_decel_cfc_g"] - 23.4) < 0.05, m["peak_decel_cfc_g"]
 ch = s["sweep"]["chosen"]
-assert abs(ch["cfc60_peak_g"] - m["peak_decel_cfc_g"]) < 1e-9, (ch["cfc60_peak_g"], m["peak_decel_cfc_g"])
+# the sweep point (Taylor series) and the chosen case's own run (CVODE) agree to 1e-4 g
+assert abs(ch["cfc60_peak_g"] - m["peak_decel_cfc_g"]) < 1e-4, (ch["cfc60_peak_g"], m["peak_decel_cfc_g"])
+assert abs(ch["x1_max_m"] - m["x1_max_m"]) < 1e-7, (ch["x1_max_m"], m["x1_max_m"])
 assert "sweep" in s and s["inputs"]["sweep"]["swept"] is True
 PY
 "$AEMS" run examples/paper-preliminary.xml -o "$tmp/b" >/dev/null 2>&1

@@ -156,6 +156,51 @@ static void test_threads_identical(void **state)
     free(b2);
 }
 
+/* The sweep's default method (the Taylor series) and CVODE Adams (rtol 1e-10) give the same
+ * sweep on the Table 2 grid: per point the same crash mode, mode at r + Δr and feasibility;
+ * the same chosen point and runner-up; metrics within CVODE's own error (x1_max 1e-7 m,
+ * CFC 60 peak and 3 ms clip 1e-3 g, energies 1e-6 of 1/2 m V0^2). */
+static void test_methods_agree(void **state)
+{
+    (void)state;
+    table2 *t = get_table2();
+    assert_int_equal(t->cfg.lms.method, AEMS_LMS_TAYLOR);
+    aems_sweep_config cfg = t->cfg;
+    cfg.lms.method = AEMS_LMS_ADAMS;
+    cfg.threads = 2;
+    aems_sweep_result cv;
+    aems_sweep_result_init(&cv);
+    aems_error err;
+    if (aems_sweep_run(&cfg, &cv, &err) != AEMS_OK)
+        fail_msg("CVODE sweep: %s", err.message);
+    const aems_sweep_result *ty = &t->one;
+    assert_int_equal(cv.n_points, ty->n_points);
+    double worst_x = 0.0, worst_cfc = 0.0;
+    long steps_ty = 0, steps_cv = 0;
+    for (size_t i = 0; i < cv.n_points; i++) {
+        const aems_sweep_point *a = &ty->points[i], *b = &cv.points[i];
+        if (a->metrics.crash_mode != b->metrics.crash_mode || a->crash_mode_dr != b->crash_mode_dr ||
+            a->failed_rule != b->failed_rule || a->fail_mask != b->fail_mask)
+            fail_msg("r %g gamma %g: Taylor CM%d/%d rule %d, CVODE CM%d/%d rule %d", a->r, a->gamma,
+                     a->metrics.crash_mode, a->crash_mode_dr, a->failed_rule, b->metrics.crash_mode,
+                     b->crash_mode_dr, b->failed_rule);
+        assert_close(a->metrics.x1_max_m, b->metrics.x1_max_m, 1e-7);
+        assert_close(a->cfc_peak_g, b->cfc_peak_g, 1e-3);
+        assert_close(a->clip3ms_g, b->clip3ms_g, 1e-3);
+        assert_close(a->impact_loss_rel, b->impact_loss_rel, 1e-6);
+        assert_close(a->ke_end_rel, b->ke_end_rel, 1e-6);
+        worst_x = fmax(worst_x, fabs(a->metrics.x1_max_m - b->metrics.x1_max_m));
+        worst_cfc = fmax(worst_cfc, fabs(a->cfc_peak_g - b->cfc_peak_g));
+        steps_ty += a->stats.steps;
+        steps_cv += b->stats.steps;
+    }
+    assert_int_equal(cv.chosen, ty->chosen);
+    assert_int_equal(cv.runner_up, ty->runner_up);
+    print_message("Taylor vs CVODE: worst x1_max %.1e m, CFC 60 %.1e g; steps %ld vs %ld\n",
+                  worst_x, worst_cfc, steps_ty, steps_cv);
+    aems_sweep_result_free(&cv);
+}
+
 /* The paper's ρ study (r 1.6, γ 1.2, ρ 0.05..0.5): CM2 at 0.05, 0.10, 0.15, CM1 from 0.20. */
 static void test_rho_study(void **state)
 {
@@ -281,6 +326,7 @@ int main(void)
         cmocka_unit_test(test_table2_choice),
         cmocka_unit_test(test_table2_mode_change),
         cmocka_unit_test(test_threads_identical),
+        cmocka_unit_test(test_methods_agree),
         cmocka_unit_test(test_rho_study),
         cmocka_unit_test(test_v0_study),
         cmocka_unit_test(test_rule1_companions),

@@ -90,7 +90,8 @@ typedef struct aems_sweep_config {
     aems_sweep_grid r, gamma;  /* n = 0: the base value */
     aems_sweep_grid rho, v0;   /* n = 0: the base value (m/s for v0) */
     aems_sweep_rules rules;
-    aems_lms_options lms;      /* integration options (history is forced on: CFC needs it) */
+    aems_lms_options lms;      /* integration options (history is forced on: CFC needs it);
+                                * method AEMS_SWEEP_METHOD unless set otherwise */
     double cfc_class;          /* SAE J211 channel class (default 60) */
     double cfc_dt_s;           /* uniform resampling interval for the filter (default 1e-4) */
     double clip_duration_s;    /* cumulative duration of the clip (default 3e-3, FMVSS 208) */
@@ -99,9 +100,15 @@ typedef struct aems_sweep_config {
     void *progress_user;
 } aems_sweep_config;
 
+/* The sweep's integration method: the exact-flow Taylor series (aems/lms.h), ~8x cheaper per
+ * point than CVODE and closer to the exact solution (nm instead of ~10 nm); CVODE Adams
+ * (AEMS_LMS_ADAMS) gives the same choice, modes and feasibility on the paper's grids
+ * (tests/test_sweep.c) and stays one option away (aems sweep --method adams). */
+#define AEMS_SWEEP_METHOD AEMS_LMS_TAYLOR
+
 /* Defaults: base = aems_lms_case_preliminary(1.6, 1.2) (paper Table 2, t_end 0.1 s), empty
- * grids, default rules, aems_lms_options_default with history at cfc_dt_s, CFC 60 at
- * 10 kHz, 3 ms clip, threads 0 (all cores), no progress. */
+ * grids, default rules, aems_lms_options_default with method AEMS_SWEEP_METHOD and history
+ * at cfc_dt_s, CFC 60 at 10 kHz, 3 ms clip, threads 0 (all cores), no progress. */
 void aems_sweep_config_default(aems_sweep_config *c);
 
 /* aems_sweep_config_default plus the paper's Table 2 grid: r 0.3:3.0:0.1, γ 0.6:1.6:0.1. */
