@@ -9,6 +9,12 @@
  * paper's approach (explicit RK45 with events at rtol = atol = 1e-3, about 25 ms per run in
  * Python) over ours, and ours over the exact reference.
  *
+ * Both integrators are measured: CVODE (Adams, BDF; the default of aems lms) over a ladder of
+ * tolerances and the exact-flow Taylor series (AEMS_LMS_TAYLOR, the sweep's method), and the
+ * paper's approach itself is reproduced in C (tests/lms_rk45.c: solve_ivp's RK45 at
+ * rtol = atol = 1e-3) to measure its accuracy: the last line of each case names the fastest
+ * configuration whose three errors are all at most the RK45's ("equal or better accuracy").
+ *
  * Usage: build/bench/bench_lms [runs_per_batch]   (default 100; make bench builds it) */
 #include <math.h>
 #include <stdio.h>
@@ -225,14 +231,21 @@ int main(int argc, char **argv)
         lms_exact_free(&ex);
     }
     /* the sweep's budget: 1e6 runs of the Table 2 case, metrics + a1 at 10 kHz, 2 threads,
-     * at the default rtol (what the sweep uses) and at 1e-6 */
-    for (int k = 0; k < 2; k++) {
+     * with the sweep's method (the Taylor series) and with CVODE at rtol 1e-10 and 1e-6 */
+    static const struct {
+        int method;
+        double rtol;
+        const char *name;
+    } sw[] = {{AEMS_LMS_TAYLOR, 1e-10, "Taylor (the sweep's method)"},
+              {AEMS_LMS_ADAMS, 1e-10, "CVODE Adams"},
+              {AEMS_LMS_ADAMS, 1e-6, "CVODE Adams"}};
+    for (int k = 0; k < 3; k++) {
         aems_lms_case c;
         aems_lms_case_preliminary(&c, 1.6, 1.2);
         aems_lms_options o;
         aems_lms_options_default(&o);
-        if (k == 1)
-            o.rtol = 1e-6;
+        o.method = sw[k].method;
+        o.rtol = sw[k].rtol;
         o.record_history = 0;
         o.a1_dt_s = 1e-4;
         double times[BATCHES];
@@ -243,8 +256,9 @@ int main(int argc, char **argv)
             times[b] = (cpu_now() - t0) / n;
         }
         double t = median(times, BATCHES);
-        printf("%ssweep estimate (Table 2 case, rtol %g, a1 at 10 kHz): %.1f us/run -> 1e6 runs "
-               "on 2 threads in %.0f s\n", k == 0 ? "\n" : "", o.rtol, t * 1e6, 1e6 * t / 2.0);
+        printf("%ssweep estimate (Table 2 case, %s, rtol %g, a1 at 10 kHz): %.1f us/run -> 1e6 "
+               "runs on 2 threads in %.0f s (LMS part only)\n", k == 0 ? "\n" : "", sw[k].name,
+               o.rtol, t * 1e6, 1e6 * t / 2.0);
     }
     aems_lms_result_free(&r);
     aems_lms_result_free(&rh);

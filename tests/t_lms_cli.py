@@ -86,10 +86,23 @@ with tempfile.TemporaryDirectory() as d:
     rc, _, err = run("--csv", os.path.join(d, "no", "such", "dir.csv"), *T2)
     check(rc == 2 and "cannot write" in err, "unwritable --csv: exit 2 (%d, %s)" % (rc, err))
 
+# --method taylor: the same case with aems's own integrator, the same metrics to 1e-7 m
+rc, out, err = run("--json", *T2)
+adams = json.loads(out)
+rc, out, err = run("--json", "--method", "taylor", *T2)
+check(rc == 0, "--method taylor exits 0 (%s)" % err)
+tay = json.loads(out)
+check(tay["solver"]["method"] == "Taylor" and adams["solver"]["method"] == "Adams", "solver.method names the integrator")
+check(abs(tay["metrics"]["x1_max_m"] - adams["metrics"]["x1_max_m"]) < 1e-7, "Taylor x1_max = CVODE's to 1e-7 m")
+check(tay["metrics"]["crash_mode"] == adams["metrics"]["crash_mode"] == "CM1", "same crash mode")
+check(tay["solver"]["steps"] < adams["solver"]["steps"] / 4, "Taylor takes far fewer steps")
+check(tay["metrics"]["energy_balance_rel"] < 1e-12, "Taylor closes the energy balance to rounding")
+
 # bad input: message and exit 2
 for args, needle in [(["--e", "2"], "e = 2"), (["--r", "abc"], "--r"), (["--m1", "-5"], "m1"),
                      (["--lc2", "0"], "lc2"), (["--bogus"], "unknown option"),
-                     (["--gamma"], "missing value"), (["--t-end", "nan"], "--t-end")]:
+                     (["--gamma"], "missing value"), (["--t-end", "nan"], "--t-end"),
+                     (["--method", "rk4"], "'rk4' is not a method: adams, bdf or taylor")]:
     rc, out, err = run(*args)
     check(rc == 2 and needle in err, "%s -> exit 2 naming '%s' (got %d: %s)" % (args, needle, rc, err.strip()))
     check(out == "", "%s prints nothing on stdout" % args)

@@ -67,6 +67,14 @@ grep -q "no/such/dir/x.csv" "$tmp/path.err" || fail "unwritable --csv message: $
 cmp -s "$tmp/t1.csv" "$tmp/keep.csv" || fail "a failed sweep touched the CSV"
 ls -a "$tmp" | grep -q "\.tmp" && fail "temporary file left behind: $(ls -a "$tmp")"
 
+# --method: CVODE gives the same choice as the default Taylor series; a bad name is refused
+"$AEMS" sweep --r 1.4:1.7:0.1 --gamma 1.1,1.2 --method adams --json >"$tmp/ad.json" 2>/dev/null || fail "--method adams"
+"$AEMS" sweep --r 1.4:1.7:0.1 --gamma 1.1,1.2 --json >"$tmp/ty.json" 2>/dev/null || fail "default method"
+"$PY" -c "import json,sys; a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); assert (a['chosen']['r'], a['chosen']['gamma']) == (b['chosen']['r'], b['chosen']['gamma']) == (1.6, 1.2), (a['chosen'], b['chosen']); assert abs(a['chosen']['cfc60_peak_g'] - b['chosen']['cfc60_peak_g']) < 1e-3" "$tmp/ad.json" "$tmp/ty.json" \
+  || fail "adams and taylor sweeps differ"
+"$AEMS" sweep --method euler >/dev/null 2>"$tmp/m.err"
+[ $? -eq 2 ] && grep -q "'euler' is not a method" "$tmp/m.err" || fail "--method euler: $(cat "$tmp/m.err")"
+
 # 4. nothing feasible: exit 1 and the rule that removed the most points is named
 "$AEMS" sweep --r 1.4:1.6:0.1 --gamma 1.2 --max-cfc-g 5 --json >"$tmp/none.json" 2>"$tmp/none.err"
 rc=$?
