@@ -23,8 +23,7 @@
 #include <time.h>
 
 #include "aems/lms.h"
-#include "../tests/lms_exact.h"
-#include "../tests/lms_rk45.h"
+#include "../tests/lms_check.h"
 
 #define BATCHES 7
 #define PAPER_S_PER_RUN 25e-3
@@ -46,31 +45,6 @@ static double median(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     return v[n / 2];
-}
-
-/* largest |x - x_exact| of both masses over the uniform (non-event) history samples */
-static double history_error(const aems_lms_result *r, const lms_exact_result *x)
-{
-    double worst = 0.0;
-    for (size_t i = 0; i < r->n_history; i++) {
-        const aems_lms_sample *s = &r->history[i];
-        if (s->is_event)
-            continue;
-        size_t k = (size_t)llround(s->t_s / x->dt_s);
-        if (fabs((double)k * x->dt_s - s->t_s) > 1e-12 || k >= x->n_y)
-            continue;
-        worst = fmax(worst, fmax(fabs(s->x1_m - x->y[k][0]), fabs(s->x2_m - x->y[k][1])));
-    }
-    return worst;
-}
-
-/* the same for the RK45 reproduction of the paper's approach */
-static double rk45_history_error(const lms_rk45_result *r, const lms_exact_result *x)
-{
-    double worst = 0.0;
-    for (size_t k = 0; k < r->n_y && k < x->n_y; k++)
-        worst = fmax(worst, fmax(fabs(r->y[k][0] - x->y[k][0]), fabs(r->y[k][1] - x->y[k][1])));
-    return worst;
 }
 
 typedef struct config {
@@ -171,7 +145,7 @@ int main(int argc, char **argv)
         double t_rk = median(times, BATCHES);
         if (lms_rk45_run(&c, 1e-3, 1e-3, 1e-4, &rk) != 0)
             return 1;
-        double rk_err[3] = {rk45_history_error(&rk, &ex),
+        double rk_err[3] = {lms_check_rk45_error(&rk, &ex),
                             fabs(rk.metrics.x1_max_m - ex.metrics.x1_max_m),
                             fabs(rk.metrics.t_full_s[1] - ex.metrics.t_full_s[1])};
         printf("paper's approach (RK45 as solve_ivp, rtol = atol = 1e-3) in C: %.1f us/run, %ld "
@@ -209,7 +183,7 @@ int main(int argc, char **argv)
             oh.output_dt_s = 1e-4;
             if (aems_lms_solver_run(s, &c, &oh, &rh, &err) != AEMS_OK)
                 return 1;
-            double ex_hist = history_error(&rh, &ex);
+            double ex_hist = lms_check_history_error(&rh, &ex, NULL);
             printf("%-38s %9.1f %9.0f %7ld %7ld %10.2e %10.2e %10.2e %8.0f %8.2f\n", cfgs[k].name,
                    t * 1e6, 1.0 / t, r.stats.steps, r.stats.rhs_evals, ex_hist,
                    fabs(r.metrics.x1_max_m - ex.metrics.x1_max_m),

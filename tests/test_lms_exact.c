@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "aems/lms.h"
+#include "lms_check.h"
 #include "lms_exact.h"
 
 static const char *current = "";
@@ -52,27 +53,6 @@ static void make_case(const tcase *t, aems_lms_case *c)
     }
 }
 
-/* max |x_cvode - x_exact| over the uniform samples (dt 1e-4 s) of both masses */
-static double history_error(const aems_lms_result *r, const lms_exact_result *x, double *t_at)
-{
-    double worst = 0.0;
-    *t_at = 0.0;
-    for (size_t i = 0; i < r->n_history; i++) {
-        const aems_lms_sample *s = &r->history[i];
-        if (s->is_event)
-            continue;
-        size_t k = (size_t)llround(s->t_s / x->dt_s);
-        if (fabs((double)k * x->dt_s - s->t_s) > 1e-12 || k >= x->n_y)
-            continue;
-        double d = fmax(fabs(s->x1_m - x->y[k][0]), fabs(s->x2_m - x->y[k][1]));
-        if (d > worst) {
-            worst = d;
-            *t_at = s->t_s;
-        }
-    }
-    return worst;
-}
-
 /* CVODE (default options, rtol 1e-10) within 1e-6 m of the exact solution on every case;
  * the same event sequence (up to the end of a bouncing sequence, where the exact solution
  * resolves bounces below the integrator's position tolerance) at the same times. */
@@ -93,50 +73,23 @@ static void test_cvode_vs_exact(void **state)
             fail_msg("%s: %s", cases[i].name, err.message);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
         assert_int_equal(x.n_y, (size_t)llround(c.t_end_s / 1e-4) + 1);
-        double t_at, e = history_error(&r, &x, &t_at);
+        double t_at, e = lms_check_history_error(&r, &x, &t_at);
         print_message("%-40s max |dx| %.2e m (t %.4f s), events %zu / exact %zu\n", cases[i].name,
                       e, t_at, r.n_events, x.n_events);
         if (!(e <= 1e-6))
             fail_msg("%s: CVODE history off the exact one by %g m at t = %g s", cases[i].name, e,
                      t_at);
         /* events: same spring, modes, and time until the first divergence, which may only
-         * be inside a bounce sequence of impacts smaller than 1e-3 J */
-        size_t n = r.n_events < x.n_events ? r.n_events : x.n_events, k;
-        for (k = 0; k < n; k++) {
-            const aems_lms_event *a = &r.events[k], *b = &x.events[k];
-            if (a->spring != b->spring || a->from_mode != b->from_mode || a->to_mode != b->to_mode)
-                break;
-            if (a->impact_loss_J > 0.0 && a->impact_loss_J < 1e-3)
-                continue; /* the tail of a bouncing sequence: bounces below 1 mJ */
-            /* an event time is as good as the position error over the crossing speed:
-             * first yields and hard impacts (fast crossings) to 1e-8 s; turning points
-             * (delta-dot = 0), reloads (near-grazing), slow re-contacts and the late
-             * bounces of a bouncing sequence to 1e-6 s */
-            int fast = a->impact_loss_J > 1e-3 * r.metrics.ke0_J ||
-                       (a->from_mode == AEMS_MODE_Z1 && a->to_mode == AEMS_MODE_Z2) ||
-                       (a->from_mode == AEMS_MODE_Z2 && a->to_mode == AEMS_MODE_Z3);
-            assert_abs(a->t_s, b->t_s, fast ? 1e-8 : 1e-6, "event time (s)");
-            assert_abs(a->impact_loss_J, b->impact_loss_J, 1e-6 * r.metrics.ke0_J, "impact loss");
-        }
-        if (k < n)
-            assert_true(r.events[k - 1].impact_loss_J < 1e-3 || x.events[k - 1].impact_loss_J < 1e-3);
-        /* metrics */
-        const aems_lms_metrics *m = &r.metrics, *q = &x.metrics;
-        assert_abs(m->x1_max_m, q->x1_max_m, 1e-6, "x1_max");
-        assert_abs(m->d_max_m[0], q->d_max_m[0], 1e-6, "d1_max");
-        assert_abs(m->d_max_m[1], q->d_max_m[1], 1e-6, "d2_max");
-        assert_abs(m->peak_decel_g, q->peak_decel_g, 1e-6, "peak decel");
-        assert_int_equal(m->crash_mode, q->crash_mode);
-        assert_abs(m->impact_loss_J, q->impact_loss_J, 1e-6 * m->ke0_J, "impact loss");
-        assert_abs(m->ke_end_J, q->ke_end_J, 1e-6 * m->ke0_J, "KE end");
-        for (int j = 0; j < 2; j++) {
-            assert_int_equal(isnan(m->t_full_s[j]), isnan(q->t_full_s[j]));
-            if (!isnan(q->t_full_s[j]))
-                assert_abs(m->t_full_s[j], q->t_full_s[j], 1e-8, "t_full");
-            assert_int_equal(isnan(m->t_yield_s[j]), isnan(q->t_yield_s[j]));
-            if (!isnan(q->t_yield_s[j]))
-                assert_abs(m->t_yield_s[j], q->t_yield_s[j], 1e-8, "t_yield");
-        }
+         * be inside a bounce sequence of impacts smaller than 1e-3 J. An event time is as
+         * good as the position error over the crossing speed: first yields and hard impacts
+         * (fast crossings) to 1e-8 s; turning points (delta-dot = 0), reloads
+         * (near-grazing), slow re-contacts and the late bounces to 1e-6 s */
+        char msg[256];
+        if (lms_check_events(&r, &x, 1e-8, 1e-6, 1e-6 * r.metrics.ke0_J, msg, sizeof msg) != 0)
+            fail_msg("%s: %s", cases[i].name, msg);
+        if (lms_check_metrics(&r.metrics, &x.metrics, 1e-6, 1e-6, 1e-8, 1e-6, msg, sizeof msg) != 0)
+            fail_msg("%s: %s", cases[i].name, msg);
+        const aems_lms_metrics *q = &x.metrics;
         /* the reference closes its own energy balance to rounding */
         assert_true(q->energy_balance_rel <= 1e-12);
         lms_exact_free(&x);
@@ -148,26 +101,17 @@ static void test_cvode_vs_exact(void **state)
 static void test_exact_reference_rows(void **state)
 {
     (void)state;
-    static const struct {
-        double e, gamma, x1, d1, peak, ty1_ms, tf2_ms;
-    } rows[] = {
-        {0.5, 1.0, 0.4383695, 0.1890444, 29.11371, 31.24649, 31.107932},
-        {0.5, 1.2, 0.3692526, 0.1204983, 34.93645, 33.59507, 33.520525},
-        {0.0, 1.0, 0.4373427, 0.1880125, 29.11371, 31.32647, 31.107932},
-        {0.0, 1.2, 0.3686178, 0.1196726, 34.93645, 33.62705, 33.520525},
-    };
+    const lms_reference_row *rows = lms_reference_rows;
+    char msg[256];
     static lms_exact_result x;
     for (size_t i = 0; i < 4; i++) {
         aems_lms_case c;
         aems_lms_case_preliminary(&c, 1.6, rows[i].gamma);
         c.e_restitution = rows[i].e;
         assert_int_equal(lms_exact_run(&c, 0.0, &x), 0);
-        assert_abs(x.metrics.x1_max_m, rows[i].x1, 0.5e-7, "x1_max");
-        assert_abs(x.metrics.d_max_m[0], rows[i].d1, 0.5e-7, "d1_max");
-        assert_abs(x.metrics.peak_decel_g, rows[i].peak, 0.5e-5, "peak");
-        assert_abs(x.metrics.t_yield_s[0] * 1e3, rows[i].ty1_ms, 0.5e-5, "t_yield1 ms");
-        assert_abs(x.metrics.t_full_s[1] * 1e3, rows[i].tf2_ms, 0.5e-6, "t_full2 ms");
-        assert_int_equal(x.metrics.crash_mode, 1);
+        if (lms_check_reference_row(&rows[i], &x.metrics, 0.5e-7, 0.5e-5, 0.5e-5, 0.5e-6, msg,
+                                    sizeof msg) != 0)
+            fail_msg("exact reference, row e %g gamma %g: %s", rows[i].e, rows[i].gamma, msg);
     }
 }
 
@@ -187,7 +131,7 @@ static void test_cvode_rtol_1e6(void **state)
         make_case(&cases[i], &c);
         assert_int_equal(aems_lms_simulate(&c, &o, &r, NULL), AEMS_OK);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
-        double t_at, e = history_error(&r, &x, &t_at);
+        double t_at, e = lms_check_history_error(&r, &x, &t_at);
         print_message("rtol 1e-6 %-30s max |dx| %.2e m, x1_max off by %.2e m\n", cases[i].name, e,
                       fabs(r.metrics.x1_max_m - x.metrics.x1_max_m));
         /* with e = 0 the engine grazes its stop again near 73 ms; whether that counts as a

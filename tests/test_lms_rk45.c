@@ -11,17 +11,7 @@
 #include <cmocka.h>
 
 #include "aems/lms.h"
-#include "lms_exact.h"
-#include "lms_rk45.h"
-
-static double history_error(const lms_rk45_result *r, const lms_exact_result *x)
-{
-    double worst = 0.0;
-    assert_int_equal(r->n_y, x->n_y);
-    for (size_t k = 0; k < r->n_y; k++)
-        worst = fmax(worst, fmax(fabs(r->y[k][0] - x->y[k][0]), fabs(r->y[k][1] - x->y[k][1])));
-    return worst;
-}
+#include "lms_check.h"
 
 static void test_rk45_converges(void **state)
 {
@@ -37,7 +27,9 @@ static void test_rk45_converges(void **state)
         lms_rk45_result tight, paper;
         assert_int_equal(lms_rk45_run(&c, 1e-10, 1e-10, 1e-4, &tight), 0);
         assert_int_equal(lms_rk45_run(&c, 1e-3, 1e-3, 1e-4, &paper), 0);
-        double e_tight = history_error(&tight, &x), e_paper = history_error(&paper, &x);
+        assert_int_equal(tight.n_y, x.n_y);
+        assert_int_equal(paper.n_y, x.n_y);
+        double e_tight = lms_check_rk45_error(&tight, &x), e_paper = lms_check_rk45_error(&paper, &x);
         print_message("case %d: RK45 1e-10 max |dx| %.2e m (%ld steps), 1e-3 %.2e m (%ld steps)\n",
                       ci, e_tight, tight.steps, e_paper, paper.steps);
         assert_true(e_tight <= 1e-7);

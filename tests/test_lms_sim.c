@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "aems/lms.h"
+#include "lms_check.h"
 
 static void assert_abs(double got, double want, double tol, const char *what)
 {
@@ -32,31 +33,21 @@ static void run_ok(const aems_lms_case *c, const aems_lms_options *o, aems_lms_r
 static void test_reference_rows(void **state)
 {
     (void)state;
-    static const struct {
-        double e, gamma, x1, d1, peak, ty1_ms, tf2_ms;
-    } rows[] = {
-        {0.5, 1.0, 0.4383695, 0.1890444, 29.11371, 31.24649, 31.107932},
-        {0.5, 1.2, 0.3692526, 0.1204983, 34.93645, 33.59507, 33.520525},
-        {0.0, 1.0, 0.4373427, 0.1880125, 29.11371, 31.32647, 31.107932},
-        {0.0, 1.2, 0.3686178, 0.1196726, 34.93645, 33.62705, 33.520525},
-    };
+    const lms_reference_row *rows = lms_reference_rows;
+    char msg[256];
     aems_lms_options o;
     aems_lms_options_default(&o);
     o.record_history = 0;
     aems_lms_result r;
     aems_lms_result_init(&r);
-    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    for (size_t i = 0; i < 4; i++) {
         aems_lms_case c;
         aems_lms_case_preliminary(&c, 1.6, rows[i].gamma);
         c.e_restitution = rows[i].e;
         run_ok(&c, &o, &r);
         const aems_lms_metrics *m = &r.metrics;
-        assert_abs(m->x1_max_m, rows[i].x1, 1e-6, "x1_max");
-        assert_abs(m->d_max_m[0], rows[i].d1, 1e-6, "delta1_max");
-        assert_abs(m->peak_decel_g, rows[i].peak, 1e-4, "peak decel");
-        assert_abs(m->t_yield_s[0] * 1e3, rows[i].ty1_ms, 1e-5, "t_yield1 (ms)");
-        assert_abs(m->t_full_s[1] * 1e3, rows[i].tf2_ms, 1e-6, "t_full2 (ms)");
-        assert_int_equal(m->crash_mode, 1);
+        if (lms_check_reference_row(&rows[i], m, 1e-6, 1e-4, 1e-5, 1e-6, msg, sizeof msg) != 0)
+            fail_msg("row e %g gamma %g: %s", rows[i].e, rows[i].gamma, msg);
         /* the peak is Fp1/(m1 g), reached when k1 first yields */
         assert_abs(m->peak_decel_g, r.tuning.spring[0].fp_N / (c.m1_kg * AEMS_G_M_PER_S2), 1e-6,
                    "peak = Fp1/(m1 g)");

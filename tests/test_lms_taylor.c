@@ -12,15 +12,8 @@
 #include <cmocka.h>
 
 #include "aems/lms.h"
+#include "lms_check.h"
 #include "lms_exact.h"
-
-static const char *current = "";
-
-static void assert_abs(double got, double want, double tol, const char *what)
-{
-    if (!(fabs(got - want) <= tol))
-        fail_msg("%s: %s: got %.15g, want %.15g (abs tol %g)", current, what, got, want, tol);
-}
 
 typedef struct tcase {
     const char *name;
@@ -58,22 +51,6 @@ static void taylor_options(aems_lms_options *o)
     o->method = AEMS_LMS_TAYLOR;
 }
 
-/* max |x - x_exact| over the uniform samples of both masses */
-static double history_error(const aems_lms_result *r, const lms_exact_result *x)
-{
-    double worst = 0.0;
-    for (size_t i = 0; i < r->n_history; i++) {
-        const aems_lms_sample *s = &r->history[i];
-        if (s->is_event)
-            continue;
-        size_t k = (size_t)llround(s->t_s / x->dt_s);
-        if (fabs((double)k * x->dt_s - s->t_s) > 1e-12 || k >= x->n_y)
-            continue;
-        worst = fmax(worst, fmax(fabs(s->x1_m - x->y[k][0]), fabs(s->x2_m - x->y[k][1])));
-    }
-    return worst;
-}
-
 /* Every case: history within 1e-9 m of the exact one, the same events (spring, modes) at
  * the same times until a bounce tail below 1 mJ, metrics to 1e-9 m / 1e-10 s, energy
  * balance to 1e-12. */
@@ -88,50 +65,25 @@ static void test_taylor_vs_exact(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         aems_lms_case c;
         make_case(&cases[i], &c);
-        current = cases[i].name;
         aems_error err;
         if (aems_lms_simulate(&c, &o, &r, &err) != AEMS_OK)
             fail_msg("%s: %s", cases[i].name, err.message);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
-        double e = history_error(&r, &x);
+        double e = lms_check_history_error(&r, &x, NULL);
         print_message("%-40s max |dx| %.2e m, events %zu / exact %zu, balance %.1e, %ld steps\n",
                       cases[i].name, e, r.n_events, x.n_events, r.metrics.energy_balance_rel,
                       r.stats.steps);
         if (!(e <= 1e-9))
             fail_msg("%s: Taylor history off the exact one by %g m", cases[i].name, e);
-        size_t n = r.n_events < x.n_events ? r.n_events : x.n_events, k;
-        for (k = 0; k < n; k++) {
-            const aems_lms_event *a = &r.events[k], *b = &x.events[k];
-            if (a->spring != b->spring || a->from_mode != b->from_mode || a->to_mode != b->to_mode)
-                break;
-            if (a->impact_loss_J > 0.0 && a->impact_loss_J < 1e-3)
-                continue;
-            /* first yields and hard impacts (fast crossings) to the spec's 1e-10 s; the rest
-             * as well as their conditioning allows: a reload that only grazes the envelope
-             * (UNL -> Z2 -> UNL at once) moves by sqrt(position error / acceleration) */
-            int fast = a->impact_loss_J > 1e-3 * r.metrics.ke0_J ||
-                       (a->from_mode == AEMS_MODE_Z1 && a->to_mode == AEMS_MODE_Z2) ||
-                       (a->from_mode == AEMS_MODE_Z2 && a->to_mode == AEMS_MODE_Z3);
-            assert_abs(a->t_s, b->t_s, fast ? 1e-10 : 1e-7, "event time (s)");
-            assert_abs(a->impact_loss_J, b->impact_loss_J, 1e-9 * r.metrics.ke0_J, "impact loss");
-        }
-        if (k < n)
-            assert_true(r.events[k - 1].impact_loss_J < 1e-3 || x.events[k - 1].impact_loss_J < 1e-3);
-        const aems_lms_metrics *m = &r.metrics, *q = &x.metrics;
-        assert_abs(m->x1_max_m, q->x1_max_m, 1e-9, "x1_max");
-        assert_abs(m->d_max_m[0], q->d_max_m[0], 1e-9, "d1_max");
-        assert_abs(m->d_max_m[1], q->d_max_m[1], 1e-9, "d2_max");
-        assert_abs(m->peak_decel_g, q->peak_decel_g, 1e-8, "peak decel");
-        assert_int_equal(m->crash_mode, q->crash_mode);
-        assert_abs(m->ke_end_J, q->ke_end_J, 1e-9 * m->ke0_J, "KE end");
-        for (int j = 0; j < 2; j++) {
-            assert_int_equal(isnan(m->t_full_s[j]), isnan(q->t_full_s[j]));
-            if (!isnan(q->t_full_s[j]))
-                assert_abs(m->t_full_s[j], q->t_full_s[j], 1e-10, "t_full");
-            assert_int_equal(isnan(m->t_yield_s[j]), isnan(q->t_yield_s[j]));
-            if (!isnan(q->t_yield_s[j]))
-                assert_abs(m->t_yield_s[j], q->t_yield_s[j], 1e-10, "t_yield");
-        }
+        /* first yields and hard impacts (fast crossings) to the spec's 1e-10 s; the rest as
+         * well as their conditioning allows: a reload that only grazes the envelope
+         * (UNL -> Z2 -> UNL at once) moves by sqrt(position error / acceleration) */
+        char msg[256];
+        if (lms_check_events(&r, &x, 1e-10, 1e-7, 1e-9 * r.metrics.ke0_J, msg, sizeof msg) != 0)
+            fail_msg("%s: %s", cases[i].name, msg);
+        const aems_lms_metrics *m = &r.metrics;
+        if (lms_check_metrics(m, &x.metrics, 1e-9, 1e-8, 1e-10, 1e-9, msg, sizeof msg) != 0)
+            fail_msg("%s: %s", cases[i].name, msg);
         if (!(m->energy_balance_rel <= 1e-12))
             fail_msg("%s: energy balance %g", cases[i].name, m->energy_balance_rel);
         lms_exact_free(&x);
@@ -143,31 +95,21 @@ static void test_taylor_vs_exact(void **state)
 static void test_taylor_reference_rows(void **state)
 {
     (void)state;
-    static const struct {
-        double e, gamma, x1, d1, peak, ty1_ms, tf2_ms;
-    } rows[] = {
-        {0.5, 1.0, 0.4383695, 0.1890444, 29.11371, 31.24649, 31.107932},
-        {0.5, 1.2, 0.3692526, 0.1204983, 34.93645, 33.59507, 33.520525},
-        {0.0, 1.0, 0.4373427, 0.1880125, 29.11371, 31.32647, 31.107932},
-        {0.0, 1.2, 0.3686178, 0.1196726, 34.93645, 33.62705, 33.520525},
-    };
+    const lms_reference_row *rows = lms_reference_rows;
+    char msg[256];
     aems_lms_options o;
     taylor_options(&o);
     o.record_history = 0;
     aems_lms_result r;
     aems_lms_result_init(&r);
-    current = "reference rows";
     for (size_t i = 0; i < 4; i++) {
         aems_lms_case c;
         aems_lms_case_preliminary(&c, 1.6, rows[i].gamma);
         c.e_restitution = rows[i].e;
         assert_int_equal(aems_lms_simulate(&c, &o, &r, NULL), AEMS_OK);
-        assert_abs(r.metrics.x1_max_m, rows[i].x1, 0.5e-7, "x1_max");
-        assert_abs(r.metrics.d_max_m[0], rows[i].d1, 0.5e-7, "d1_max");
-        assert_abs(r.metrics.peak_decel_g, rows[i].peak, 0.5e-5, "peak");
-        assert_abs(r.metrics.t_yield_s[0] * 1e3, rows[i].ty1_ms, 0.5e-5, "t_yield1 ms");
-        assert_abs(r.metrics.t_full_s[1] * 1e3, rows[i].tf2_ms, 0.5e-6, "t_full2 ms");
-        assert_int_equal(r.metrics.crash_mode, 1);
+        if (lms_check_reference_row(&rows[i], &r.metrics, 0.5e-7, 0.5e-5, 0.5e-5, 0.5e-6, msg,
+                                    sizeof msg) != 0)
+            fail_msg("Taylor, row e %g gamma %g: %s", rows[i].e, rows[i].gamma, msg);
     }
     /* the crash-mode change between r = 1.76 and 1.77 at gamma = 1 (spec: 1.7613) */
     aems_lms_case c;
