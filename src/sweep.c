@@ -300,6 +300,8 @@ int aems_sweep_run(const aems_sweep_config *cfg, aems_sweep_result *res, aems_er
                        cfg->progress_user, err);
     res->elapsed_s = now_s() - t0;
     res->threads_used = aems_pool_threads(cfg->threads, res->n_points);
+    res->method = cfg->lms.method;
+    res->rtol = cfg->lms.rtol;
     if (rc != AEMS_OK) {
         free(x.r_plus_dr);
         free(x.companions);

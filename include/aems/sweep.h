@@ -162,6 +162,8 @@ typedef struct aems_sweep_result {
     long lms_runs;                    /* simulations done, including rule-1 companions */
     int threads_used;
     double elapsed_s;                 /* wall time of the runs (not part of any output file) */
+    int method;                       /* aems_lms_method every point was run with */
+    double rtol;                      /* and its tolerance */
 } aems_sweep_result;
 
 void aems_sweep_result_init(aems_sweep_result *r);
