@@ -128,7 +128,7 @@ typedef struct lms_taylor {
     double t0, h;        /* the last step: start and length */
     double e[32][4];     /* its series: y(t0 + s h) = sum_k e[k] s^k */
     int n;               /* terms */
-    int masked[LMS_NG];  /* roots returned at t: not again at the same instant */
+    int masked[LMS_NG];  /* roots returned at t: on their far side there */
     long steps, terms, root_evals, seg_steps;
     const char *what;    /* what failed, for the message */
 } lms_taylor;

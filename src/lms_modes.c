@@ -263,14 +263,25 @@ void lms_impact(lms_model *m, double *y, double t, int arriving_mask, lms_event_
     double dv1 = 0.0;
     const double e = m->e;
     int it;
-    /* An arrival found with a closing speed <= v_lock is a contact resting on its stop
-     * within the integrator's resolution (e.g. the end of a bouncing sequence, whose bounces
-     * are then smaller than the position tolerance): it locks. */
+    /* An arrival is a contact resting on its stop within the integrator's resolution (the
+     * end of a bouncing sequence) and locks when it closes at <= v_lock, or when the force
+     * that presses it into the stop would not let its rebound (e times the closing speed)
+     * rise above the position tolerance: apex (e v)^2 / (2 a) <= 1e-10 max Lc. Without the
+     * second test a contact pressed hard enough bounces at a steady ~1e-5 m/s: the events'
+     * arming (lms_arm_roots) moves each arrival out by 1e-3 of the position tolerance, and
+     * the force feeds each flight that much energy; an exact integrator resolves those
+     * bounces until the stroke has crept by the whole tolerance. */
     int resting = 0;
-    if ((arriving_mask & 1) && y[2] - y[3] <= m->v_lock)
-        resting |= 1;
-    if ((arriving_mask & 2) && y[3] <= m->v_lock)
-        resting |= 2;
+    double a1, a2;
+    lms_model_accel(m, y, &a1, &a2);
+    const double close[2] = {y[2] - y[3], y[3]}, press[2] = {a1 - a2, a2};
+    for (int j = 0; j < 2; j++) {
+        if (!(arriving_mask & (1 << j)))
+            continue;
+        double v = close[j], apex = press[j] > 0.0 ? (e * v) * (e * v) / (2.0 * press[j]) : INFINITY;
+        if (v <= m->v_lock || apex <= 1e-10 * m->lmax)
+            resting |= 1 << j;
+    }
     for (it = 0; it < 100; it++) {
         double c1 = (set & 1) ? y[2] - y[3] : -INFINITY;
         double c2 = (set & 2) ? y[3] : -INFINITY;

@@ -118,19 +118,13 @@ static double poly_at(const root_poly *q, double s)
     return v;
 }
 
-/* F'(s) and F''(s) */
-static void poly_slopes(const root_poly *q, double s, double *d1, double *d2)
+/* F'(s) */
+static double poly_slope(const root_poly *q, double s)
 {
-    double a = 0.0, b = 0.0;
-    for (int k = q->n - 1; k >= 1; k--) {
-        b = b * s + (double)k * (double)(k - 1) * q->p[k];
-        a = a * s + (double)k * q->p[k];
-    }
-    *d1 = a;
-    *d2 = b / s; /* b was built one power too high for k >= 2 */
-    if (!(s > 0.0)) {
-        *d2 = q->n > 2 ? 2.0 * q->p[2] : 0.0;
-    }
+    double v = 0.0;
+    for (int k = q->n - 1; k >= 1; k--)
+        v = v * s + (double)k * q->p[k];
+    return v;
 }
 
 /* Illinois on [a, b] with F(a) < 0 <= F(b), to tol_s; returns the far-side end b. */
@@ -162,48 +156,78 @@ static double locate(const root_poly *q, double a, double fa, double b, double f
     return b;
 }
 
-/* The maximum of F on [sa, sb] where F' goes from + to -: Newton on F' = 0 from the maximum
- * of the cubic Hermite interpolant, kept inside the interval (bisection when it leaves). */
-static double interval_max(const root_poly *q, double sa, double fa, double da, double sb,
-                           double fb, double db, double *s_max)
-{
-    double lo = sa, hi = sb, x = 0.5 * (sa + sb);
-    /* Hermite cubic's slope is quadratic in u; its root in (0, 1) is the start */
-    double L = sb - sa, A = 3.0 * (da + db) * L - 6.0 * (fb - fa), B = 6.0 * (fb - fa) - 2.0 * (2.0 * da + db) * L,
-           C = da * L, disc = B * B - 4.0 * A * C;
-    if (A != 0.0 && disc >= 0.0) {
-        double r1 = (-B - sqrt(disc)) / (2.0 * A), r2 = (-B + sqrt(disc)) / (2.0 * A);
-        double u = (r1 > 0.0 && r1 < 1.0) ? r1 : r2;
-        if (u > 0.0 && u < 1.0)
-            x = sa + u * L;
-    }
-    for (int it = 0; it < 8; it++) {
-        double d1, d2;
-        poly_slopes(q, x, &d1, &d2);
-        if (d1 > 0.0)
-            lo = x;
-        else
-            hi = x;
-        double nx = d2 < 0.0 ? x - d1 / d2 : 0.5 * (lo + hi);
-        if (!(nx > lo && nx < hi))
-            nx = 0.5 * (lo + hi);
-        if (fabs(nx - x) <= 1e-12 * L) {
-            x = nx;
-            break;
-        }
-        x = nx;
-    }
-    *s_max = x;
-    return poly_at(q, x);
-}
-
 #define TL_NPT (TL_SCAN + 1)
 
-/* First crossing of root r to its far side in (skip_s, 1] of the step, or 2 if none. F and
- * its slope at the scan points come from the states there (F' = dir h w . (A y + c)); the
- * root's polynomial is built only when a crossing or a maximum needs it. */
+/* Deepest halving of a scan interval (2^-40 of a step: below the event tolerance). */
+#define TL_MAX_DEPTH 40
+
+static inline double dmin(double a, double b) { return a < b ? a : b; }
+static inline double dmax(double a, double b) { return a > b ? a : b; }
+
+/* A bound of |F''| on [0, s]: sum k (k - 1) |p_k| s^(k-2). */
+static double curvature_bound(const root_poly *q, double s)
+{
+    double v = 0.0;
+    for (int k = q->n - 1; k >= 2; k--)
+        v = v * s + (double)k * (double)(k - 1) * fabs(q->p[k]);
+    return v;
+}
+
+/* The first near-to-far crossing of F in [sa, sb] (F, F' known at both ends), or 2. On an
+ * interval of length L, |F''| <= M2 (the bound on [0, sb]) bounds the slope between
+ * max(da, db) - M2 L and min(da, db) + M2 L, and F between the two quadratics through each
+ * end (above by min(max(fa, fa + da L + M2 L^2 / 2), max(fb, fb - db L + M2 L^2 / 2)), below
+ * likewise). A decreasing interval has no crossing; an increasing one crosses once if
+ * fa < 0 <= fb, at the root Illinois finds; one that starts on the near side (fa < 0) and
+ * stays there, or starts on the far side and cannot dip below 0, has none; any other is
+ * halved, left half first, so that the first crossing is the one found. */
+static double scan_interval(const root_poly *q, double sa, double fa, double da, double sb,
+                            double fb, double db, double tol_s, int depth)
+{
+    double L = sb - sa, m2 = curvature_bound(q, sb), c = 0.5 * m2 * L * L;
+    int crosses = fa < 0.0 && fb >= 0.0;
+    if (dmin(da, db) + m2 * L < 0.0)
+        return 2.0;
+    if (dmax(da, db) - m2 * L > 0.0 || depth >= TL_MAX_DEPTH || L <= tol_s)
+        return crosses ? locate(q, sa, fa, sb, fb, tol_s) : 2.0;
+    if (fa < 0.0) {
+        if (dmin(dmax(fa, fa + da * L + c), dmax(fb, fb - db * L + c)) < 0.0)
+            return 2.0;
+    } else if (dmax(dmin(fa, fa + da * L - c), dmin(fb, fb - db * L - c)) >= 0.0) {
+        return 2.0;
+    }
+    double sm = 0.5 * (sa + sb), fm = poly_at(q, sm), dm = poly_slope(q, sm);
+    double root = scan_interval(q, sa, fa, da, sm, fm, dm, tol_s, depth + 1);
+    if (root <= 1.0)
+        return root;
+    return scan_interval(q, sm, fm, dm, sb, fb, db, tol_s, depth + 1);
+}
+
+/* The crush, crush rate and velocity combinations of y the model's root functions are made
+ * of (all but a lock's reaction): their curvature bounds are computed once a step. */
+#define TL_COMBOS 5
+static const double TL_COMBO[TL_COMBOS][4] = {
+    {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
+
+/* sum over k >= 2 of k (k - 1) |w . e_k|: a bound of |F''| on the whole step */
+static double step_curvature(const lms_taylor *tl, const double *w)
+{
+    double v = 0.0;
+    for (int k = 2; k < tl->n; k++) {
+        const double *e = tl->e[k];
+        v += (double)k * (double)(k - 1) * fabs(w[0] * e[0] + w[1] * e[1] + w[2] * e[2] + w[3] * e[3]);
+    }
+    return v;
+}
+
+/* First crossing of root r to its far side in (0, 1] of the step, or 2 if none. F and its
+ * slope at the scan points come from the states there (F' = dir h w . (A y + c)); m2 bounds
+ * |F''| on the step. A first pass decides each scan interval from those alone; the root's
+ * polynomial is built only for the first interval it cannot rule out. A root returned at the
+ * start of the step (masked) counts as on the far side there: it must come back to the near
+ * side before it crosses again. */
 static double first_crossing(const lms_taylor *tl, const lms_root *r, const double (*ys)[4],
-                             const double (*yd)[4], double tol_s, double skip_s)
+                             const double (*yd)[4], double m2, double tol_s, int masked)
 {
     double f[TL_NPT], d[TL_NPT];
     for (int j = 0; j < TL_NPT; j++) {
@@ -212,22 +236,31 @@ static double first_crossing(const lms_taylor *tl, const lms_root *r, const doub
         d[j] = r->dir * tl->h * (r->w[0] * yd[j][0] + r->w[1] * yd[j][1] + r->w[2] * yd[j][2] +
                                  r->w[3] * yd[j][3]);
     }
+    if (masked && f[0] < 0.0)
+        f[0] = 0.0;
+    const double L = 1.0 / TL_SCAN, c = 0.5 * m2 * L * L;
+    int j = 0;
+    for (; j < TL_SCAN; j++) { /* the tests of scan_interval that need no polynomial */
+        double fa = f[j], fb = f[j + 1], da = d[j], db = d[j + 1];
+        if (dmin(da, db) + m2 * L < 0.0)
+            continue;
+        if (dmax(da, db) - m2 * L > 0.0 && !(fa < 0.0 && fb >= 0.0))
+            continue;
+        if (fa < 0.0 && !(fb >= 0.0) &&
+            dmin(dmax(fa, fa + da * L + c), dmax(fb, fb - db * L + c)) < 0.0)
+            continue;
+        if (fa >= 0.0 && dmax(dmin(fa, fa + da * L - c), dmin(fb, fb - db * L - c)) >= 0.0)
+            continue;
+        break;
+    }
+    if (j == TL_SCAN)
+        return 2.0;
     root_poly q;
-    q.n = 0;
-    for (int j = 0; j < TL_SCAN; j++) {
-        double sa = (double)j / TL_SCAN, sb = (double)(j + 1) / TL_SCAN, root = 2.0;
-        if (f[j] < 0.0 && f[j + 1] >= 0.0) {
-            if (!q.n)
-                root_poly_build(&q, tl, r);
-            root = locate(&q, sa, f[j], sb, f[j + 1], tol_s);
-        } else if (f[j] < 0.0 && f[j + 1] < 0.0 && d[j] > 0.0 && d[j + 1] < 0.0) {
-            if (!q.n)
-                root_poly_build(&q, tl, r);
-            double sm, fm = interval_max(&q, sa, f[j], d[j], sb, f[j + 1], d[j + 1], &sm);
-            if (fm >= 0.0)
-                root = locate(&q, sa, f[j], sm, fm, tol_s);
-        }
-        if (root <= 1.0 && root > skip_s)
+    root_poly_build(&q, tl, r);
+    for (; j < TL_SCAN; j++) {
+        double root = scan_interval(&q, (double)j / TL_SCAN, f[j], d[j], (double)(j + 1) / TL_SCAN,
+                                    f[j + 1], d[j + 1], tol_s, 0);
+        if (root <= 1.0)
             return root;
     }
     return 2.0;
@@ -268,6 +301,9 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
                        m->A[r][3] * ys[j][3] + m->c[r];
     }
     const double tol_s = 4.0 * DBL_EPSILON * (fabs(t) + h) / h;
+    double combo_m2[TL_COMBOS];
+    for (int k = 0; k < TL_COMBOS; k++)
+        combo_m2[k] = step_curvature(tl, TL_COMBO[k]);
     double s_at[LMS_NG], s_min = 2.0;
     for (int i = 0; i < m->n_live; i++) {
         const lms_root *r = &m->roots[i];
@@ -275,9 +311,14 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
         if (r->dir == 0)
             continue;
         tl->root_evals++;
-        /* a root returned at t is not found again at t (within 1e-12 s) */
-        double skip = tl->masked[i] ? 1e-12 * fmax(1.0, fabs(t)) / h : -1.0;
-        s_at[i] = first_crossing(tl, r, (const double (*)[4])ys, (const double (*)[4])yd, tol_s, skip);
+        double m2 = -1.0;
+        for (int k = 0; k < TL_COMBOS && m2 < 0.0; k++)
+            if (!memcmp(r->w, TL_COMBO[k], sizeof r->w))
+                m2 = combo_m2[k];
+        if (m2 < 0.0)
+            m2 = step_curvature(tl, r->w);
+        s_at[i] = first_crossing(tl, r, (const double (*)[4])ys, (const double (*)[4])yd, m2,
+                                 tol_s, tl->masked[i]);
         if (s_at[i] < s_min)
             s_min = s_at[i];
     }

@@ -198,6 +198,65 @@ static void test_taylor_grid_vs_cvode(void **state)
     aems_lms_solver_free(s);
 }
 
+/* 300 random cases far outside the paper's (r 0.2-4, gamma 0.5-3, rho 0.03-1, e 0-1 with a
+ * quarter plastic, V0 1-20 m/s, Lc 0.1-0.8 m, t_end 0.05-0.3 s; a fixed LCG, so the same
+ * cases every run): every run succeeds and agrees with the exact reference on the crash mode,
+ * x1_max to 1e-9 m and the final kinetic energy to 1e-9 of 1/2 m V0^2, and closes its energy
+ * balance to 1e-12. Light engines pressed into the barrier bounce, lock and release there
+ * here, the cases that once chattered (missed grazing arrivals, bounces fed by the arming
+ * offset). */
+static double lcg_uniform(unsigned long long *st, double a, double b)
+{
+    *st = *st * 6364136223846793005ULL + 1442695040888963407ULL;
+    return a + (b - a) * (double)(*st >> 11) / 9007199254740992.0;
+}
+
+static void test_taylor_random_cases(void **state)
+{
+    (void)state;
+    static lms_exact_result x;
+    aems_lms_solver *s;
+    assert_int_equal(aems_lms_solver_new(&s, NULL), AEMS_OK);
+    aems_lms_options o;
+    taylor_options(&o);
+    o.record_history = 0;
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    unsigned long long st = 20261212ULL;
+    int n = 0;
+    double worst = 0.0;
+    while (n < 300) {
+        aems_lms_case c;
+        aems_lms_case_preliminary(&c, lcg_uniform(&st, 0.2, 4.0), lcg_uniform(&st, 0.5, 3.0));
+        c.rho = lcg_uniform(&st, 0.03, 1.0);
+        double e = lcg_uniform(&st, 0.0, 1.0);
+        c.e_restitution = lcg_uniform(&st, 0.0, 1.0) < 0.25 ? 0.0 : e;
+        c.v0_m_per_s = lcg_uniform(&st, 1.0, 20.0);
+        c.spring[0].lc_m = lcg_uniform(&st, 0.1, 0.6);
+        c.spring[1].lc_m = lcg_uniform(&st, 0.1, 0.8);
+        c.t_end_s = lcg_uniform(&st, 0.05, 0.3);
+        if (aems_lms_case_check(&c, NULL) != AEMS_OK || lms_exact_run(&c, 0.0, &x) != 0)
+            continue;
+        aems_error err;
+        if (aems_lms_solver_run(s, &c, &o, &r, &err) != AEMS_OK)
+            fail_msg("case %d (r %g gamma %g rho %g e %g V0 %g Lc %g/%g t_end %g): %s", n, c.r,
+                     c.gamma, c.rho, c.e_restitution, c.v0_m_per_s, c.spring[0].lc_m,
+                     c.spring[1].lc_m, c.t_end_s, err.message);
+        double dx = fabs(r.metrics.x1_max_m - x.metrics.x1_max_m);
+        if (r.metrics.crash_mode != x.metrics.crash_mode || !(dx <= 1e-9) ||
+            !(fabs(r.metrics.ke_end_J - x.metrics.ke_end_J) <= 1e-9 * r.metrics.ke0_J) ||
+            !(r.metrics.energy_balance_rel <= 1e-12))
+            fail_msg("case %d (r %g gamma %g rho %g e %g V0 %g): CM%d/%d, x1_max off %g m, "
+                     "balance %g", n, c.r, c.gamma, c.rho, c.e_restitution, c.v0_m_per_s,
+                     r.metrics.crash_mode, x.metrics.crash_mode, dx, r.metrics.energy_balance_rel);
+        worst = fmax(worst, dx);
+        n++;
+    }
+    print_message("300 random cases: worst |x1_max - exact| %.1e m\n", worst);
+    aems_lms_result_free(&r);
+    aems_lms_solver_free(s);
+}
+
 /* max_steps reached: AEMS_ESOLVER naming the Taylor series and the case, no partial history;
  * an unknown method is refused before anything runs. */
 static void test_taylor_failures(void **state)
@@ -230,6 +289,7 @@ int main(void)
         cmocka_unit_test(test_taylor_reference_rows),
         cmocka_unit_test(test_taylor_samples_agree),
         cmocka_unit_test(test_taylor_grid_vs_cvode),
+        cmocka_unit_test(test_taylor_random_cases),
         cmocka_unit_test(test_taylor_failures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

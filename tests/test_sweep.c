@@ -159,7 +159,8 @@ static void test_threads_identical(void **state)
 /* The sweep's default method (the Taylor series) and CVODE Adams (rtol 1e-10) give the same
  * sweep on the Table 2 grid: per point the same crash mode, mode at r + Δr and feasibility;
  * the same chosen point and runner-up; metrics within CVODE's own error (x1_max 1e-7 m,
- * CFC 60 peak and 3 ms clip 1e-3 g, energies 1e-6 of 1/2 m V0^2). */
+ * energies 1e-6 of 1/2 m V0^2, CFC 60 peak and 3 ms clip 1e-3 g but on 1 % of the points,
+ * 2e-2 g there). */
 static void test_methods_agree(void **state)
 {
     (void)state;
@@ -177,6 +178,7 @@ static void test_methods_agree(void **state)
     assert_int_equal(cv.n_points, ty->n_points);
     double worst_x = 0.0, worst_cfc = 0.0;
     long steps_ty = 0, steps_cv = 0;
+    int n_off = 0;
     for (size_t i = 0; i < cv.n_points; i++) {
         const aems_sweep_point *a = &ty->points[i], *b = &cv.points[i];
         if (a->metrics.crash_mode != b->metrics.crash_mode || a->crash_mode_dr != b->crash_mode_dr ||
@@ -185,8 +187,12 @@ static void test_methods_agree(void **state)
                      a->metrics.crash_mode, a->crash_mode_dr, a->failed_rule, b->metrics.crash_mode,
                      b->crash_mode_dr, b->failed_rule);
         assert_close(a->metrics.x1_max_m, b->metrics.x1_max_m, 1e-7);
-        assert_close(a->cfc_peak_g, b->cfc_peak_g, 1e-3);
-        assert_close(a->clip3ms_g, b->clip3ms_g, 1e-3);
+        /* the filter sees a1 at 0.1 ms samples: an event (here: the lock that ends a bounce
+         * sequence, which CVODE's position error brings forward by 1 us) that moves across a
+         * sample instant changes that sample, and the CFC 60 peak and clip by up to ~1e-2 g */
+        assert_close(a->cfc_peak_g, b->cfc_peak_g, 2e-2);
+        assert_close(a->clip3ms_g, b->clip3ms_g, 2e-2);
+        n_off += fabs(a->cfc_peak_g - b->cfc_peak_g) > 1e-3 || fabs(a->clip3ms_g - b->clip3ms_g) > 1e-3;
         assert_close(a->impact_loss_rel, b->impact_loss_rel, 1e-6);
         assert_close(a->ke_end_rel, b->ke_end_rel, 1e-6);
         worst_x = fmax(worst_x, fabs(a->metrics.x1_max_m - b->metrics.x1_max_m));
@@ -196,8 +202,10 @@ static void test_methods_agree(void **state)
     }
     assert_int_equal(cv.chosen, ty->chosen);
     assert_int_equal(cv.runner_up, ty->runner_up);
-    print_message("Taylor vs CVODE: worst x1_max %.1e m, CFC 60 %.1e g; steps %ld vs %ld\n",
-                  worst_x, worst_cfc, steps_ty, steps_cv);
+    print_message("Taylor vs CVODE: worst x1_max %.1e m, CFC 60 %.1e g (%d of %zu points beyond "
+                  "1e-3 g); steps %ld vs %ld\n", worst_x, worst_cfc, n_off, cv.n_points, steps_ty,
+                  steps_cv);
+    assert_true(n_off <= (int)(cv.n_points / 100)); /* the rest within 1e-3 g */
     aems_sweep_result_free(&cv);
 }
 
