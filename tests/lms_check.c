@@ -11,6 +11,32 @@ const lms_reference_row lms_reference_rows[4] = {
     {0.0, 1.2, 0.3686178, 0.1196726, 34.93645, 33.62705, 33.520525},
 };
 
+const lms_check_case lms_check_cases[LMS_CHECK_N_CASES] = {
+    {"T2 r1.6 g1.0 e0.5", 0, 1.6, 1.0, 0.5, 0.25},
+    {"T2 r1.6 g1.2 e0.5", 0, 1.6, 1.2, 0.5, 0.25},
+    {"T2 r1.6 g1.0 e0", 0, 1.6, 1.0, 0.0, 0.25},
+    {"T2 r1.6 g1.2 e0", 0, 1.6, 1.2, 0.0, 0.25},
+    {"T2 r0.3 g0.6 e0.5 (both full, bouncing)", 0, 0.3, 0.6, 0.5, 0.25},
+    {"T2 r0.3 g0.6 e0 (locks, release)", 0, 0.3, 0.6, 0.0, 0.25},
+    {"T2 r3 g0.6 e0.5 (UNL -> Z3)", 0, 3.0, 0.6, 0.5, 0.25},
+    {"T2 r1.6 g3 e0.5 (Z2 -> UNL -> Z2)", 0, 1.6, 3.0, 0.5, 0.25},
+    {"T2 r3 g8 e0.5 (Z2 -> UNL -> Z2)", 0, 3.0, 8.0, 0.5, 0.25},
+    {"T2 r1.77 g1 e0.5 (CM2)", 0, 1.77, 1.0, 0.5, 0.25},
+    {"T2 r1.2 g0.7 rho0.05 (ping-pong)", 0, 1.2, 0.7, 0.5, 0.05},
+    {"T4 validation", 1, 1.6, 1.2, 0.5, 0.25},
+};
+
+void lms_check_make_case(const lms_check_case *t, aems_lms_case *c)
+{
+    if (t->validation) {
+        aems_lms_case_validation(c);
+    } else {
+        aems_lms_case_preliminary(c, t->r, t->gamma);
+        c->e_restitution = t->e;
+        c->rho = t->rho;
+    }
+}
+
 static int differs(double got, double want, double tol, const char *what, char *msg, size_t n)
 {
     if (fabs(got - want) <= tol)

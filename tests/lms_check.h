@@ -17,6 +17,17 @@ typedef struct lms_reference_row {
 } lms_reference_row;
 extern const lms_reference_row lms_reference_rows[4];
 
+/* The cases the integrators are checked on against the exact reference: every mode and
+ * transition of the spec (Table 2 inputs, t_end 0.1 s, unless the Table 4 validation case). */
+typedef struct lms_check_case {
+    const char *name;
+    int validation; /* the Table 4 validation case (t_end 0.2 s) instead of Table 2 */
+    double r, gamma, e, rho;
+} lms_check_case;
+#define LMS_CHECK_N_CASES 12
+extern const lms_check_case lms_check_cases[LMS_CHECK_N_CASES];
+void lms_check_make_case(const lms_check_case *t, aems_lms_case *c);
+
 /* Metrics against a row with the given tolerances (m, g, ms, ms) and crash mode CM1: 0, or -1
  * with the first difference described in msg. */
 int lms_check_reference_row(const lms_reference_row *row, const aems_lms_metrics *m,

@@ -22,37 +22,6 @@ static void assert_abs(double got, double want, double tol, const char *what)
         fail_msg("%s: %s: got %.12g, want %.12g (abs tol %g)", current, what, got, want, tol);
 }
 
-typedef struct tcase {
-    const char *name;
-    int validation; /* Table 4 case instead of Table 2 */
-    double r, gamma, e, t_end;
-} tcase;
-
-static const tcase cases[] = {
-    {"T2 r1.6 g1.0 e0.5", 0, 1.6, 1.0, 0.5, 0.1},
-    {"T2 r1.6 g1.2 e0.5", 0, 1.6, 1.2, 0.5, 0.1},
-    {"T2 r1.6 g1.0 e0", 0, 1.6, 1.0, 0.0, 0.1},
-    {"T2 r1.6 g1.2 e0", 0, 1.6, 1.2, 0.0, 0.1},
-    {"T2 r0.3 g0.6 e0.5 (both full, bouncing)", 0, 0.3, 0.6, 0.5, 0.1},
-    {"T2 r0.3 g0.6 e0 (locks, release)", 0, 0.3, 0.6, 0.0, 0.1},
-    {"T2 r3 g0.6 e0.5 (UNL -> Z3)", 0, 3.0, 0.6, 0.5, 0.1},
-    {"T2 r1.6 g3 e0.5 (Z2 -> UNL -> Z2)", 0, 1.6, 3.0, 0.5, 0.1},
-    {"T2 r3 g8 e0.5 (Z2 -> UNL -> Z2)", 0, 3.0, 8.0, 0.5, 0.1},
-    {"T2 r1.77 g1 e0.5 (CM2)", 0, 1.77, 1.0, 0.5, 0.1},
-    {"T4 validation", 1, 1.6, 1.2, 0.5, 0.2},
-};
-
-static void make_case(const tcase *t, aems_lms_case *c)
-{
-    if (t->validation) {
-        aems_lms_case_validation(c);
-    } else {
-        aems_lms_case_preliminary(c, t->r, t->gamma);
-        c->e_restitution = t->e;
-        c->t_end_s = t->t_end;
-    }
-}
-
 /* CVODE (default options, rtol 1e-10) within 1e-6 m of the exact solution on every case;
  * the same event sequence (up to the end of a bouncing sequence, where the exact solution
  * resolves bounces below the integrator's position tolerance) at the same times. */
@@ -64,20 +33,20 @@ static void test_cvode_vs_exact(void **state)
     aems_lms_options_default(&o);
     aems_lms_result r;
     aems_lms_result_init(&r);
-    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    for (size_t i = 0; i < (size_t)LMS_CHECK_N_CASES; i++) {
         aems_lms_case c;
-        make_case(&cases[i], &c);
-        current = cases[i].name;
+        lms_check_make_case(&lms_check_cases[i], &c);
+        current = lms_check_cases[i].name;
         aems_error err;
         if (aems_lms_simulate(&c, &o, &r, &err) != AEMS_OK)
-            fail_msg("%s: %s", cases[i].name, err.message);
+            fail_msg("%s: %s", lms_check_cases[i].name, err.message);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
         assert_int_equal(x.n_y, (size_t)llround(c.t_end_s / 1e-4) + 1);
         double t_at, e = lms_check_history_error(&r, &x, &t_at);
-        print_message("%-40s max |dx| %.2e m (t %.4f s), events %zu / exact %zu\n", cases[i].name,
+        print_message("%-40s max |dx| %.2e m (t %.4f s), events %zu / exact %zu\n", lms_check_cases[i].name,
                       e, t_at, r.n_events, x.n_events);
         if (!(e <= 1e-6))
-            fail_msg("%s: CVODE history off the exact one by %g m at t = %g s", cases[i].name, e,
+            fail_msg("%s: CVODE history off the exact one by %g m at t = %g s", lms_check_cases[i].name, e,
                      t_at);
         /* events: same spring, modes, and time until the first divergence, which may only
          * be inside a bounce sequence of impacts smaller than 1e-3 J. An event time is as
@@ -86,9 +55,9 @@ static void test_cvode_vs_exact(void **state)
          * (near-grazing), slow re-contacts and the late bounces to 1e-6 s */
         char msg[256];
         if (lms_check_events(&r, &x, 1e-8, 1e-6, 1e-6 * r.metrics.ke0_J, msg, sizeof msg) != 0)
-            fail_msg("%s: %s", cases[i].name, msg);
+            fail_msg("%s: %s", lms_check_cases[i].name, msg);
         if (lms_check_metrics(&r.metrics, &x.metrics, 1e-6, 1e-6, 1e-8, 1e-6, msg, sizeof msg) != 0)
-            fail_msg("%s: %s", cases[i].name, msg);
+            fail_msg("%s: %s", lms_check_cases[i].name, msg);
         const aems_lms_metrics *q = &x.metrics;
         /* the reference closes its own energy balance to rounding */
         assert_true(q->energy_balance_rel <= 1e-12);
@@ -128,15 +97,15 @@ static void test_cvode_rtol_1e6(void **state)
     aems_lms_result_init(&r);
     for (size_t i = 0; i < 4; i++) {
         aems_lms_case c;
-        make_case(&cases[i], &c);
+        lms_check_make_case(&lms_check_cases[i], &c);
         assert_int_equal(aems_lms_simulate(&c, &o, &r, NULL), AEMS_OK);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
         double t_at, e = lms_check_history_error(&r, &x, &t_at);
-        print_message("rtol 1e-6 %-30s max |dx| %.2e m, x1_max off by %.2e m\n", cases[i].name, e,
+        print_message("rtol 1e-6 %-30s max |dx| %.2e m, x1_max off by %.2e m\n", lms_check_cases[i].name, e,
                       fabs(r.metrics.x1_max_m - x.metrics.x1_max_m));
         /* with e = 0 the engine grazes its stop again near 73 ms; whether that counts as a
          * contact is decided by micrometres, so only the e = 0.5 histories are compared */
-        if (cases[i].e > 0.0)
+        if (lms_check_cases[i].e > 0.0)
             assert_true(e <= 2e-5);
         assert_abs(r.metrics.x1_max_m, x.metrics.x1_max_m, 2e-5, "x1_max at rtol 1e-6");
         assert_int_equal(r.metrics.crash_mode, x.metrics.crash_mode);

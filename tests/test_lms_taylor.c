@@ -15,36 +15,6 @@
 #include "lms_check.h"
 #include "lms_exact.h"
 
-typedef struct tcase {
-    const char *name;
-    int validation;
-    double r, gamma, e, rho;
-} tcase;
-
-static const tcase cases[] = {
-    {"T2 r1.6 g1.0 e0.5", 0, 1.6, 1.0, 0.5, 0.25},
-    {"T2 r1.6 g1.2 e0.5", 0, 1.6, 1.2, 0.5, 0.25},
-    {"T2 r1.6 g1.2 e0", 0, 1.6, 1.2, 0.0, 0.25},
-    {"T2 r0.3 g0.6 e0.5 (both full, bouncing)", 0, 0.3, 0.6, 0.5, 0.25},
-    {"T2 r0.3 g0.6 e0 (locks, release)", 0, 0.3, 0.6, 0.0, 0.25},
-    {"T2 r3 g0.6 e0.5 (UNL -> Z3)", 0, 3.0, 0.6, 0.5, 0.25},
-    {"T2 r1.6 g3 e0.5 (Z2 -> UNL -> Z2)", 0, 1.6, 3.0, 0.5, 0.25},
-    {"T2 r1.77 g1 e0.5 (CM2)", 0, 1.77, 1.0, 0.5, 0.25},
-    {"T2 r1.2 g0.7 rho0.05 (ping-pong)", 0, 1.2, 0.7, 0.5, 0.05},
-    {"T4 validation", 1, 1.6, 1.2, 0.5, 0.25},
-};
-
-static void make_case(const tcase *t, aems_lms_case *c)
-{
-    if (t->validation) {
-        aems_lms_case_validation(c);
-    } else {
-        aems_lms_case_preliminary(c, t->r, t->gamma);
-        c->e_restitution = t->e;
-        c->rho = t->rho;
-    }
-}
-
 static void taylor_options(aems_lms_options *o)
 {
     aems_lms_options_default(o);
@@ -62,30 +32,30 @@ static void test_taylor_vs_exact(void **state)
     taylor_options(&o);
     aems_lms_result r;
     aems_lms_result_init(&r);
-    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    for (size_t i = 0; i < (size_t)LMS_CHECK_N_CASES; i++) {
         aems_lms_case c;
-        make_case(&cases[i], &c);
+        lms_check_make_case(&lms_check_cases[i], &c);
         aems_error err;
         if (aems_lms_simulate(&c, &o, &r, &err) != AEMS_OK)
-            fail_msg("%s: %s", cases[i].name, err.message);
+            fail_msg("%s: %s", lms_check_cases[i].name, err.message);
         assert_int_equal(lms_exact_run(&c, 1e-4, &x), 0);
         double e = lms_check_history_error(&r, &x, NULL);
         print_message("%-40s max |dx| %.2e m, events %zu / exact %zu, balance %.1e, %ld steps\n",
-                      cases[i].name, e, r.n_events, x.n_events, r.metrics.energy_balance_rel,
+                      lms_check_cases[i].name, e, r.n_events, x.n_events, r.metrics.energy_balance_rel,
                       r.stats.steps);
         if (!(e <= 1e-9))
-            fail_msg("%s: Taylor history off the exact one by %g m", cases[i].name, e);
+            fail_msg("%s: Taylor history off the exact one by %g m", lms_check_cases[i].name, e);
         /* first yields and hard impacts (fast crossings) to the spec's 1e-10 s; the rest as
          * well as their conditioning allows: a reload that only grazes the envelope
          * (UNL -> Z2 -> UNL at once) moves by sqrt(position error / acceleration) */
         char msg[256];
         if (lms_check_events(&r, &x, 1e-10, 1e-7, 1e-9 * r.metrics.ke0_J, msg, sizeof msg) != 0)
-            fail_msg("%s: %s", cases[i].name, msg);
+            fail_msg("%s: %s", lms_check_cases[i].name, msg);
         const aems_lms_metrics *m = &r.metrics;
         if (lms_check_metrics(m, &x.metrics, 1e-9, 1e-8, 1e-10, 1e-9, msg, sizeof msg) != 0)
-            fail_msg("%s: %s", cases[i].name, msg);
+            fail_msg("%s: %s", lms_check_cases[i].name, msg);
         if (!(m->energy_balance_rel <= 1e-12))
-            fail_msg("%s: energy balance %g", cases[i].name, m->energy_balance_rel);
+            fail_msg("%s: energy balance %g", lms_check_cases[i].name, m->energy_balance_rel);
         lms_exact_free(&x);
     }
     aems_lms_result_free(&r);
