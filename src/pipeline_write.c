@@ -11,6 +11,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,7 +66,22 @@ static void remove_staging(const char *dir)
     rmdir(dir);
 }
 
-/* Staging folders left by killed runs (.aems-staging-*) are removed. */
+/* Whether the staging folder NAME (.aems-staging-PID) belongs to a run still alive: another
+ * process with that PID exists (kill with signal 0 succeeds, or is refused: EPERM). A name
+ * that is not of that form counts as stale. */
+static int staging_owner_alive(const char *name)
+{
+    char *end;
+    errno = 0;
+    long pid = strtol(name + 14, &end, 10);
+    if (errno || end == name + 14 || *end != '\0' || pid <= 0 || (pid_t)pid != pid ||
+        (pid_t)pid == getpid())
+        return 0;
+    return kill((pid_t)pid, 0) == 0 || errno == EPERM;
+}
+
+/* Staging folders left by killed runs (.aems-staging-PID whose process is gone) are
+ * removed; one of a run that is still writing into the same folder is left alone. */
 static void remove_stale_staging(const char *outdir)
 {
     DIR *d = opendir(outdir);
@@ -73,7 +89,7 @@ static void remove_stale_staging(const char *outdir)
         return;
     struct dirent *e;
     while ((e = readdir(d))) {
-        if (strncmp(e->d_name, ".aems-staging-", 14) != 0)
+        if (strncmp(e->d_name, ".aems-staging-", 14) != 0 || staging_owner_alive(e->d_name))
             continue;
         char p[4096];
         if (snprintf(p, sizeof p, "%s/%s", outdir, e->d_name) < (int)sizeof p)

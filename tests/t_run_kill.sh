@@ -34,4 +34,15 @@ done
 # the next run removes what a killed run left in its hidden staging folder
 "$AEMS" run -o "$tmp/out" >/dev/null 2>&1 || fail "run after the kills"
 ls -A "$tmp/out" | grep -q '^\.' && fail "hidden leftovers after the next run: $(ls -A "$tmp/out" | grep '^\.')"
+# a staging folder of a run that is still alive (here: a sleeping process's PID) is not
+# touched; one whose process is gone is removed
+sleep 60 &
+live=$!
+mkdir "$tmp/out/.aems-staging-$live" "$tmp/out/.aems-staging-999999999"
+echo partial >"$tmp/out/.aems-staging-$live/aems_crash.k"
+echo partial >"$tmp/out/.aems-staging-999999999/aems_crash.k"
+"$AEMS" run -o "$tmp/out" >/dev/null 2>&1 || { kill "$live"; fail "run beside a live staging folder"; }
+kill "$live" 2>/dev/null
+[ -f "$tmp/out/.aems-staging-$live/aems_crash.k" ] || fail "a live run's staging folder was removed"
+[ -e "$tmp/out/.aems-staging-999999999" ] && fail "a dead run's staging folder was left"
 echo "t_run_kill: ok"
