@@ -132,6 +132,12 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
         s->region = (int)region;
         t->n_segments++;
     }
+    if (t->mirror && t->y_m == 0)
+        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube %s: a mirrored tube needs y != 0",
+                              file, (long)xmlGetLineNo(e), t->name);
+    if (t->n_segments == 0)
+        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube %s holds no <member>", file,
+                              (long)xmlGetLineNo(e), t->name);
     return AEMS_OK;
 }
 
@@ -172,6 +178,10 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
                                       (long)xmlGetLineNo(c), AEMS_LAYOUT_MAX_TUBES);
             if ((rc = read_tube(file, c, &l->tube[l->n_tubes++], err)))
                 return rc;
+            for (size_t u = 0; u + 1 < l->n_tubes; u++)
+                if (!strcmp(l->tube[u].name, l->tube[l->n_tubes - 1].name))
+                    return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube name %s given twice",
+                                          file, (long)xmlGetLineNo(c), l->tube[u].name);
         } else if (is(c, "bumper")) {
             static const char *const ba[] = {"thickness", "margin", NULL};
             l->has_bumper = 1;
@@ -179,6 +189,11 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
                 (rc = attr_double(file, c, "thickness", 1, &l->bumper_thickness_m, err)) ||
                 (rc = attr_double(file, c, "margin", 0, &l->bumper_margin_m, err)))
                 return rc;
+            if (!(l->bumper_thickness_m > 0) || !(l->bumper_margin_m >= 0))
+                return aems_error_set(err, AEMS_EPARSE,
+                                      "%s:%ld: error: <bumper>: thickness %g m must be > 0, margin "
+                                      "%g m >= 0", file, (long)xmlGetLineNo(c),
+                                      l->bumper_thickness_m, l->bumper_margin_m);
         } else if (is(c, "engine")) {
             if ((rc = read_point(file, c, l->engine_cg_m, err)))
                 return rc;
@@ -191,7 +206,14 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
                                   file, (long)xmlGetLineNo(c), (const char *)c->name);
         }
     }
-    return aems_layout_check(l, err);
+    if (l->n_tubes == 0)
+        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <aems-layout> holds no <tube>",
+                              file, (long)xmlGetLineNo(root));
+    /* what the elements above cannot show: named after the file */
+    aems_error e2;
+    if ((rc = aems_layout_check(l, &e2)) != AEMS_OK)
+        return aems_error_set(err, rc, "%s: error: %s", file, e2.message);
+    return AEMS_OK;
 }
 
 /* The first error libxml2 reports while a layout is parsed (the cause; what follows are its

@@ -316,6 +316,28 @@ static void test_layout_xml(void **state)
     assert_int_equal(parse("<aems-layout name=\"a\">\n<tube>\n</aems-layout>", &l, &err),
                      AEMS_EPARSE);
     assert_non_null(strstr(err.message, "t.xml:3"));
+    /* the consistency checks name the file and the line of the element too */
+    static const struct {
+        const char *xml, *want;
+    } bad[] = {
+        {"<aems-layout name=\"a\">\n<tube name=\"t\" y=\"0\" z=\"0\"><member name=\"k1p\" "
+         "region=\"1\"/></tube>\n<tube name=\"t\" y=\"0.5\" z=\"0\"><member name=\"k2p\" "
+         "region=\"2\"/></tube></aems-layout>", "t.xml:3: error: tube name t given twice"},
+        {"<aems-layout name=\"a\">\n\n<tube name=\"t\" y=\"0\" z=\"0\" mirror=\"true\">"
+         "<member name=\"k1p\" region=\"1\"/></tube></aems-layout>",
+         "t.xml:3: error: tube t: a mirrored tube needs y != 0"},
+        {"<aems-layout name=\"a\">\n<tube name=\"t\" y=\"0\" z=\"0\"/></aems-layout>",
+         "t.xml:2: error: tube t holds no <member>"},
+        {"<aems-layout name=\"a\">\n<tube name=\"t\" y=\"0\" z=\"0\"><member name=\"k1p\" "
+         "region=\"1\"/></tube>\n<bumper thickness=\"0\"/></aems-layout>",
+         "t.xml:3: error: <bumper>: thickness 0 m must be > 0, margin 0 m >= 0"},
+        {"<aems-layout name=\"a\">\n</aems-layout>", "t.xml:1: error: <aems-layout> holds no <tube>"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        assert_int_equal(parse(bad[i].xml, &l, &err), AEMS_EPARSE);
+        if (!strstr(err.message, bad[i].want))
+            fail_msg("layout %zu: got \"%s\", want \"%s\"", i, err.message, bad[i].want);
+    }
     assert_int_equal(aems_layout_builtin("nope", &l, &err), AEMS_ENOTFOUND);
     assert_int_equal(aems_layout_builtin("single-column", &l, &err), AEMS_OK);
     assert_int_equal(l.has_bumper, 0);
