@@ -5,26 +5,23 @@
  * summed until the terms fall below 1e-3 rtol (at most 1e-16) of the largest: the flow to
  * rounding, with no error control to do. Steps are h omega <= 1 (omega bounds the fastest
  * angular frequency of the segment). The root functions are affine in y, so along a step
- * each is the polynomial G(s) = w . y(s) + w0; a crossing in the root's direction is found
- * on a scan of the step (with a check of the extremum between two scan points, so that a
- * function that crosses and comes back within a scan interval is not missed) and located by
- * the Illinois method to 4 eps of t. The run loop (lms_sim.c) applies the transitions, as for
- * CVODE: same events, metrics and samples. Why it exists: Debian's CVODE is an unoptimised
- * build and costs ~6 000 instructions a step of its own; this reaches the exact reference's
- * accuracy at about a tenth of the time (docs/lms-model.md, "Speed"). */
+ * each is a polynomial F(s) = dir (w . y(s) + w0); its first crossing to the far side is found
+ * rigorously (scan_interval: F and F' at the scan points and a bound of |F''| from the series
+ * exclude, certify or halve each interval, so a function that crosses and comes back between
+ * two scan points is not missed) and located by the Illinois method to 4 eps of t. The run
+ * loop (lms_sim.c) applies the transitions, as for CVODE: same events, metrics and samples.
+ * Why it exists: Debian's CVODE is an unoptimised build and costs ~6 000 instructions a step
+ * of its own; this reaches the exact reference's accuracy at about a tenth of the time
+ * (docs/lms-model.md, "Speed"). */
 #include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "lms_internal.h"
 
-#ifndef TL_THETA
 #define TL_THETA 1.0 /* largest h omega of a step (measured: 0.5..1.5 alike, 2+ slower) */
-#endif
 #define TL_TERMS 32  /* most series terms (the size of lms_taylor.e) */
-#ifndef TL_SCAN
 #define TL_SCAN 2    /* scan intervals of a step for the root functions */
-#endif
 
 /* omega: sqrt of the largest row sum of the stiffness block of A plus that of its velocity
  * block, a bound of |eigenvalue| (the series' terms shrink like (h omega)^k / k!). */
