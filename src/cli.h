@@ -22,10 +22,9 @@ int cli_parse_double(const char *opt, const char *val, double *out);
 /* Parse an integer in [lo, hi] for option `opt`, printing a message on failure. */
 int cli_parse_long(const char *opt, const char *val, long lo, long hi, long *out);
 
-/* Parse an integration method, "adams", "bdf" or "taylor" (aems_lms_method), for option
- * `opt`, printing a message on failure; cli_method_name is the inverse. */
+/* Parse an integration method, "adams", "bdf" or "taylor" (aems_lms_method_name), for
+ * option `opt`, printing a message on failure. */
 int cli_parse_method(const char *opt, const char *val, int *method);
-const char *cli_method_name(int method);
 
 /* Print a cJSON tree to stdout (formatted, newline-terminated) and delete it. Returns 0, or
  * -1 if the tree is NULL or printing failed. */

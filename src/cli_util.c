@@ -116,23 +116,15 @@ int cli_design_fe_input(const aems_design *d, aems_fe_input *in)
     return 0;
 }
 
-/* "adams", "bdf" or "taylor" (aems_lms_method) for option `opt`. */
+/* "adams", "bdf" or "taylor" (aems_lms_method_name) for option `opt`. */
 int cli_parse_method(const char *opt, const char *val, int *method)
 {
-    static const char *const names[] = {"adams", "bdf", "taylor"};
-    static const int values[] = {AEMS_LMS_ADAMS, AEMS_LMS_BDF, AEMS_LMS_TAYLOR};
-    for (int k = 0; val && k < 3; k++)
-        if (!strcmp(val, names[k])) {
-            *method = values[k];
+    for (int k = 0; val && aems_lms_method_name(k); k++)
+        if (!strcmp(val, aems_lms_method_name(k))) {
+            *method = k;
             return 0;
         }
     fprintf(stderr, "aems: %s: '%s' is not a method: adams, bdf or taylor\n", opt,
             val ? val : "");
     return -1;
-}
-
-/* The name cli_parse_method reads for an aems_lms_method. */
-const char *cli_method_name(int method)
-{
-    return method == AEMS_LMS_TAYLOR ? "taylor" : method == AEMS_LMS_BDF ? "bdf" : "adams";
 }

@@ -119,6 +119,7 @@ typedef struct lms_integrator {
 
 /* lms_taylor.c: the exact-flow Taylor integrator (AEMS_LMS_TAYLOR). Its state lives in an
  * lms_taylor (no allocation); lms_taylor_integrator fills the callbacks for the run loop. */
+#define LMS_TAYLOR_TERMS 32 /* most terms of a step's series */
 typedef struct lms_taylor {
     const lms_model *m;
     double rtol, t_end;
@@ -126,7 +127,7 @@ typedef struct lms_taylor {
     double t, y[4];      /* where the next step starts */
     double omega;        /* bound of the segment's fastest angular frequency (rad/s) */
     double t0, h;        /* the last step: start and length */
-    double e[32][4];     /* its series: y(t0 + s h) = sum_k e[k] s^k */
+    double e[LMS_TAYLOR_TERMS][4]; /* its series: y(t0 + s h) = sum_k e[k] s^k */
     int n;               /* terms */
     int masked[LMS_NG];  /* roots returned at t: on their far side there */
     long steps, terms, root_evals, seg_steps;

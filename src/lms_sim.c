@@ -641,10 +641,9 @@ static int check_options(const aems_lms_options *o, const aems_lms_case *c, aems
     return AEMS_OK;
 }
 
-/* Tune and simulate one case over [0, t_end] (spec "State and motion", "Events", "Metrics"). */
 /* Set up CVODE for this run as the loop's integrator. */
 static int cvode_begin(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
-                       const aems_lms_result *out, lms_integrator *in, aems_error *err)
+                       lms_integrator *in, aems_error *err)
 {
     int code = ensure_method(s, o->method, err);
     if (code != AEMS_OK)
@@ -679,7 +678,6 @@ static int cvode_begin(aems_lms_solver *s, const aems_lms_case *c, const aems_lm
         f = CVodeSetMaxNumSteps(mem, o->max_steps);
     if (f != CV_SUCCESS)
         return aems_error_set(err, AEMS_ESOLVER, "LMS: CVODE setup failed (%d)", f);
-    (void)out;
     *in = (lms_integrator){.ctx = s, .restart = cv_restart, .advance = cv_advance,
                            .interp = cv_interp, .add_stats = cv_add_stats,
                            .flag_name = cv_flag_name, .what = &s->what};
@@ -705,7 +703,7 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
     lms_integrator in;
     if (o->method == AEMS_LMS_TAYLOR)
         lms_taylor_integrator(&s->taylor, m, o, c->t_end_s, &in);
-    else if ((code = cvode_begin(s, c, o, out, &in, err)) != AEMS_OK)
+    else if ((code = cvode_begin(s, c, o, &in, err)) != AEMS_OK)
         return code;
     lms_metrics_begin(&out->metrics, m);
     run_ctx rc = {.s = s, .in = &in, .c = c, .o = o, .res = out};

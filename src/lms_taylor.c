@@ -20,7 +20,7 @@
 #include "lms_internal.h"
 
 #define TL_THETA 1.0 /* largest h omega of a step (measured: 0.5..1.5 alike, 2+ slower) */
-#define TL_TERMS 32  /* most series terms (the size of lms_taylor.e) */
+#define TL_TERMS LMS_TAYLOR_TERMS
 #define TL_SCAN 2    /* scan intervals of a step for the root functions */
 
 /* omega: sqrt of the largest row sum of the stiffness block of A plus that of its velocity

@@ -139,3 +139,13 @@ const char *aems_spring_mode_name(int mode)
         return "?";
     return names[mode];
 }
+
+const char *aems_lms_method_name(int method)
+{
+    switch (method) {
+    case AEMS_LMS_ADAMS: return "adams";
+    case AEMS_LMS_BDF: return "bdf";
+    case AEMS_LMS_TAYLOR: return "taylor";
+    default: return NULL;
+    }
+}

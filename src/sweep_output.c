@@ -166,9 +166,7 @@ cJSON *aems_sweep_summary_json(const aems_sweep_result *res, const aems_sweep_ru
              add_num(root, "points", (double)res->n_points) &&
              add_num(root, "feasible", (double)res->n_feasible) &&
              add_num(root, "run_failed", (double)res->n_run_failed) &&
-             attach(root, "method", cJSON_CreateString(res->method == AEMS_LMS_TAYLOR ? "taylor"
-                                                       : res->method == AEMS_LMS_BDF  ? "bdf"
-                                                                                      : "adams")) &&
+             attach(root, "method", cJSON_CreateString(aems_lms_method_name(res->method))) &&
              add_num(root, "rtol", res->rtol) &&
              attach(root, "reason", cJSON_CreateString(res->reason));
     cJSON *mc = cJSON_CreateArray();

@@ -168,6 +168,10 @@ typedef enum aems_lms_method {
     AEMS_LMS_TAYLOR = 2 /* exact-flow Taylor series steps, events on the series */
 } aems_lms_method;
 
+/* "adams", "bdf", "taylor" (the names aems lms and aems sweep --method read), or NULL for
+ * a value that is no aems_lms_method. */
+const char *aems_lms_method_name(int method);
+
 /* Integration options. */
 typedef struct aems_lms_options {
     double rtol;           /* CVODE relative tolerance (Taylor: series truncation 1e-3 rtol) */
