@@ -236,12 +236,7 @@ static int blk_mass_balance(FILE *f, void *user, aems_error *err)
     fe_out_init(a->o, f);
     char line[400];
     const aems_fe_mass_balance *b = &a->mb;
-    snprintf(line, sizeof line,
-             "** Mass balance (kg): LMS m1 + m2 = %.6f + %.6f = %.6f\n"
-             "**   body lumped %.6f + region-1 shells %.6f = m1\n"
-             "**   engine lumped %.6f + region-2 shells %.6f + bumper %.6f = m2\n",
-             b->lms_m1_kg, b->lms_m2_kg, b->lms_m1_kg + b->lms_m2_kg, b->body_lumped_kg,
-             b->shells_region1_kg, b->engine_lumped_kg, b->shells_region2_kg, b->bumper_kg);
+    fe_mass_balance_comment(line, sizeof line, "**", b);
     fe_out_str(a->o, line);
     return flush_blk(a, "the mass balance", err);
 }

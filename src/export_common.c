@@ -99,3 +99,14 @@ double fe_max_coordinate(const aems_mesh *m)
                 maxabs = fmax(maxabs, fabs(xyz[k]));
     return maxabs;
 }
+
+void fe_mass_balance_comment(char *line, size_t size, const char *cc,
+                             const struct aems_fe_mass_balance *b)
+{
+    snprintf(line, size,
+             "%s Mass balance (kg): LMS m1 + m2 = %.6f + %.6f = %.6f\n"
+             "%s   body lumped %.6f + region-1 shells %.6f = m1\n"
+             "%s   engine lumped %.6f + region-2 shells %.6f + bumper %.6f = m2\n",
+             cc, b->lms_m1_kg, b->lms_m2_kg, b->lms_m1_kg + b->lms_m2_kg, cc, b->body_lumped_kg,
+             b->shells_region1_kg, cc, b->engine_lumped_kg, b->shells_region2_kg, b->bumper_kg);
+}

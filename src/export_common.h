@@ -32,6 +32,12 @@ int fe_file_close(fe_file *f, int rc, aems_error *err);
  * that a full disk names the file and the reason. Returns rc. */
 int fe_write_failed(FILE *fp, const char *path, int rc, aems_error *err);
 
+/* The three comment lines of the mass balance (paper Table 3 bookkeeping), each opened by
+ * the deck's comment marker cc ("$" for LS-DYNA, "**" for Abaqus/CalculiX), into line. */
+struct aems_fe_mass_balance;
+void fe_mass_balance_comment(char *line, size_t size, const char *cc,
+                             const struct aems_fe_mass_balance *b);
+
 /* Render a loaded, checked template with its values to `path` through fe_file_open and
  * fe_file_close: the one way every deck writer turns a template into a file. */
 struct aems_template;
