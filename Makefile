@@ -10,15 +10,20 @@ VERSION := 0.1.0
 XML_CFLAGS := $(shell pkg-config --cflags libxml-2.0 2>/dev/null || echo -I/usr/include/libxml2)
 XML_LIBS   := $(shell pkg-config --libs libxml-2.0 2>/dev/null || echo -lxml2)
 
-CPPFLAGS += -Iinclude -Isrc $(XML_CFLAGS) -D_POSIX_C_SOURCE=200809L
+# Include paths are scoped: a source file sees the public headers (include/), the private
+# headers of its own stage folder and the shared src/util/ ones, nothing else (issue 11).
+CPPFLAGS += -Iinclude -Isrc/util $(XML_CFLAGS) -D_POSIX_C_SOURCE=200809L
 CFLAGS   += -std=c17 -Wall -Wextra $(OPT) -pthread $(SAN)
 LDFLAGS  += -pthread $(SAN)
 LIBS     := -lsundials_cvode -lsundials_nvecserial -lcjson $(XML_LIBS) -lm
 TEST_LIBS := -lcmocka
 
-# The library holds every stage: all of src/ except the command-line front end (src/cli*.c).
-LIB_SRC   := $(sort $(filter-out src/cli%.c,$(wildcard src/*.c)))
-CLI_SRC   := $(sort $(wildcard src/cli*.c))
+# The library holds every stage: a folder per stage under src/ (docs/architecture.md), all of
+# it except the command-line front end src/cli/.
+STAGES    := util design lms sweep column fe verify report pipeline
+STAGES    += $(filter-out $(STAGES) cli,$(notdir $(patsubst %/,%,$(sort $(dir $(wildcard src/*/*.c))))))
+LIB_SRC   := $(sort $(foreach s,$(STAGES),$(wildcard src/$(s)/*.c)))
+CLI_SRC   := $(sort $(wildcard src/cli/*.c))
 EMBED_IN  := $(sort $(shell find schema templates meshes -type f 2>/dev/null))
 TEST_SRC  := $(sort $(wildcard tests/test_*.c))
 TEST_AUX  := $(sort $(filter-out tests/test_%.c,$(wildcard tests/*.c)))
@@ -30,6 +35,11 @@ TEST_AUX_OBJ := $(TEST_AUX:%.c=$(BUILD)/%.o)
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 LIBAEMS   := $(BUILD)/libaems.a
+# The same objects with every symbol global, for the unit tests and benchmarks that test a
+# stage's internals (lms_internal.h, svg_plot.h, ...); libaems.a exports only aems_ symbols.
+LIBINT    := $(BUILD)/libaems-internal.a
+# Unit tests and benchmarks may include any stage's private headers.
+TEST_CPPFLAGS := $(foreach s,$(STAGES),-Isrc/$(s))
 AEMS      := $(BUILD)/aems
 
 .SECONDARY:
@@ -94,14 +104,18 @@ fuzz-build:
 	  { rm -rf build-fuzz/*.a build-fuzz/src build-fuzz/gen build-fuzz/fuzz && mkdir -p build-fuzz \
 	    && echo "$$f" > build-fuzz/.flags; }
 	@$(MAKE) --no-print-directory BUILD=build-fuzz CC=$(FUZZ_CC) OPT="-O2 -g" \
-	  SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" build-fuzz/libaems.a $(FUZZ_BIN)
+	  SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" build-fuzz/libaems-internal.a $(FUZZ_BIN)
 
-build-fuzz/fuzz/%: build-fuzz/fuzz/%.o build-fuzz/libaems.a
-	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -pthread -o $@ $< build-fuzz/libaems.a $(LIBS)
+build-fuzz/fuzz/%: build-fuzz/fuzz/%.o build-fuzz/libaems-internal.a
+	$(FUZZ_CC) $(FUZZ_SAN) -fsanitize=fuzzer -pthread -o $@ $< build-fuzz/libaems-internal.a $(LIBS)
+
+$(BUILD)/src/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	$(CC) -I$(dir $<) $(CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CPPFLAGS) $(TEST_CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/gen/embedded_data.c: tools/embed.sh $(EMBED_IN)
 	@mkdir -p $(dir $@)
@@ -110,18 +124,26 @@ $(BUILD)/gen/embedded_data.c: tools/embed.sh $(EMBED_IN)
 $(BUILD)/gen/embedded_data.o: $(BUILD)/gen/embedded_data.c
 	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(LIBAEMS): $(LIB_OBJ)
+$(LIBINT): $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
+
+# One relocatable object of the whole library in which only the aems_ symbols stay global
+# (the stages' shared internals such as fe_fmt_real become local), archived as libaems.a.
+$(LIBAEMS): $(LIB_OBJ)
+	@rm -f $@ $(BUILD)/libaems-all.o
+	$(LD) -r -o $(BUILD)/libaems-all.o $^
+	objcopy --wildcard --keep-global-symbol='aems_*' $(BUILD)/libaems-all.o
+	ar rcs $@ $(BUILD)/libaems-all.o
 
 $(AEMS): $(CLI_OBJ) $(LIBAEMS)
 	$(CC) $(LDFLAGS) -o $@ $(CLI_OBJ) $(LIBAEMS) $(LIBS)
 
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(TEST_AUX_OBJ) $(LIBAEMS)
-	$(CC) $(LDFLAGS) -o $@ $< $(TEST_AUX_OBJ) $(LIBAEMS) $(LIBS) $(TEST_LIBS)
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(TEST_AUX_OBJ) $(LIBINT)
+	$(CC) $(LDFLAGS) -o $@ $< $(TEST_AUX_OBJ) $(LIBINT) $(LIBS) $(TEST_LIBS)
 
-$(BUILD)/bench/%: $(BUILD)/bench/%.o $(TEST_AUX_OBJ) $(LIBAEMS)
-	$(CC) $(LDFLAGS) -o $@ $< $(TEST_AUX_OBJ) $(LIBAEMS) $(LIBS)
+$(BUILD)/bench/%: $(BUILD)/bench/%.o $(TEST_AUX_OBJ) $(LIBINT)
+	$(CC) $(LDFLAGS) -o $@ $< $(TEST_AUX_OBJ) $(LIBINT) $(LIBS)
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
