@@ -15,6 +15,7 @@ static const struct {
     {"design", aems_cli_design, "size the columns (eqs. 16-23) and check matching (eq. 24)"},
     {"export", aems_cli_export, "write the shell FE decks (LS-DYNA, Abaqus, CalculiX, VTU)"},
     {"verify", aems_cli_verify, "run CalculiX on exported verification decks"},
+    {"crush", aems_cli_crush, "mean crushing force of one thin-walled tube (A&J 1984/1986)"},
 };
 
 static void usage(FILE *out)

@@ -1,0 +1,231 @@
+/* cmd_crush.c — `aems crush`: the mean crushing force of one thin-walled rectangular tube
+ * (issue 13 item 2; aems/crush.h, docs/crush-model.md). SI units on the command line (m, Pa,
+ * m/s, s⁻¹). Options come from one static table, read by getopt_long and by --help. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "aems/crush.h"
+#include "cli.h"
+
+enum {
+    OPT_B = 1, OPT_H, OPT_T, OPT_L, OPT_SU, OPT_SY, OPT_E, OPT_V, OPT_RATE, OPT_MODE, OPT_FLOW,
+    OPT_JSON, OPT_HELP
+};
+
+static const struct crush_option {
+    const char *name;
+    int has_arg;
+    int id;
+    const char *metavar;
+    const char *help;
+} crush_options[] = {
+    {"b", required_argument, OPT_B, "B", "outer width b (m; required; a square tube: --b C --h C)"},
+    {"h", required_argument, OPT_H, "H", "outer height h (m; required)"},
+    {"t", required_argument, OPT_T, "T", "wall thickness t (m; required; t < min(b, h)/2)"},
+    {"su", required_argument, OPT_SU, "SU", "ultimate tensile stress (Pa; required)"},
+    {"sy", required_argument, OPT_SY, "SY", "yield stress (Pa; needed by --flow mean|yield)"},
+    {"l", required_argument, OPT_L, "L", "member length (m; gives the usable stroke and folds)"},
+    {"e", required_argument, OPT_E, "E", "elastic modulus (Pa; checked, not used by the laws)"},
+    {"v", required_argument, OPT_V, "V", "closing speed (m/s; default 0: quasi-static)"},
+    {"rate", required_argument, OPT_RATE, "D,Q",
+     "Cowper-Symonds D (1/s) and q (default 6844,3.91: A&J's fit to the ultimate stress)"},
+    {"mode", required_argument, OPT_MODE, "M",
+     "auto (default: extensional below C/t 10.80, symmetric above), symmetric, mixed or "
+     "extensional"},
+    {"flow", required_argument, OPT_FLOW, "F",
+     "flow stress: ultimate (default, A&J's choice), mean (of sy and su) or yield"},
+    {"json", no_argument, OPT_JSON, NULL, "print one JSON object instead of the summary"},
+    {"help", no_argument, OPT_HELP, NULL, "this help"},
+};
+#define N_CRUSH_OPTIONS (sizeof crush_options / sizeof crush_options[0])
+
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: aems crush --b B --h H --t T --su SU [OPTIONS]\n"
+                 "Mean crushing force of a thin-walled rectangular steel tube folding "
+                 "progressively\n(Abramowicz & Jones 1984/1986, Wierzbicki & Abramowicz "
+                 "1983; docs/crush-model.md).\n");
+    for (size_t i = 0; i < N_CRUSH_OPTIONS; i++) {
+        const struct crush_option *o = &crush_options[i];
+        char lhs[32];
+        snprintf(lhs, sizeof lhs, "--%s%s%s", o->name, o->metavar ? " " : "",
+                 o->metavar ? o->metavar : "");
+        fprintf(out, "  %-12s %s\n", lhs, o->help);
+    }
+}
+
+/* "D,Q": two finite numbers */
+static int parse_rate(const char *val, double *d, double *q)
+{
+    const char *comma = val ? strchr(val, ',') : NULL;
+    if (!comma || comma == val || !comma[1]) {
+        fprintf(stderr, "aems crush: --rate: '%s' is not D,Q (two numbers, e.g. 6844,3.91)\n",
+                val ? val : "");
+        return -1;
+    }
+    char dbuf[64];
+    size_t n = (size_t)(comma - val);
+    if (n >= sizeof dbuf) {
+        fprintf(stderr, "aems crush: --rate: '%s' is not D,Q\n", val);
+        return -1;
+    }
+    memcpy(dbuf, val, n);
+    dbuf[n] = '\0';
+    return cli_parse_double("--rate (D)", dbuf, d) || cli_parse_double("--rate (q)", comma + 1, q)
+               ? -1
+               : 0;
+}
+
+static cJSON *result_json(const aems_crush_member *m, const aems_crush_options *opt,
+                          const aems_crush_result *r)
+{
+    cJSON *o = cJSON_CreateObject();
+    cJSON *in = cJSON_AddObjectToObject(o, "input");
+    cJSON_AddNumberToObject(in, "b_m", m->b_m);
+    cJSON_AddNumberToObject(in, "h_m", m->h_m);
+    cJSON_AddNumberToObject(in, "t_m", m->t_m);
+    cJSON_AddNumberToObject(in, "l_m", m->l_m);
+    cJSON_AddNumberToObject(in, "sy_Pa", m->sy_Pa);
+    cJSON_AddNumberToObject(in, "su_Pa", m->su_Pa);
+    cJSON_AddNumberToObject(in, "rate_d_per_s", m->rate_d_per_s);
+    cJSON_AddNumberToObject(in, "rate_q", m->rate_q);
+    cJSON_AddStringToObject(in, "mode", aems_crush_mode_name(opt->mode));
+    cJSON_AddStringToObject(in, "flow", aems_flow_stress_name(opt->flow));
+    cJSON_AddStringToObject(o, "mode", aems_crush_mode_name(r->mode));
+    cJSON_AddBoolToObject(o, "mode_forced", r->mode_forced);
+    cJSON_AddNumberToObject(o, "c_m", r->c_m);
+    cJSON_AddNumberToObject(o, "c_over_t", r->c_over_t);
+    cJSON_AddBoolToObject(o, "extrapolated", r->extrapolated);
+    cJSON_AddNumberToObject(o, "flow_stress_Pa", r->flow_stress_Pa);
+    cJSON_AddNumberToObject(o, "m0_N", r->m0_N);
+    cJSON_AddNumberToObject(o, "pm_static_N", r->pm_static_N);
+    cJSON_AddNumberToObject(o, "pm_dynamic_N", r->pm_dynamic_N);
+    cJSON_AddNumberToObject(o, "pm_symmetric_N", r->pm_symmetric_N);
+    cJSON_AddNumberToObject(o, "pm_mixed_N", r->pm_mixed_N);
+    cJSON_AddNumberToObject(o, "pm_extensional_N", r->pm_extensional_N);
+    cJSON_AddNumberToObject(o, "closing_speed_m_per_s", r->closing_speed_m_per_s);
+    cJSON_AddNumberToObject(o, "strain_rate_per_s", r->strain_rate_per_s);
+    cJSON_AddNumberToObject(o, "rate_factor", r->rate_factor);
+    cJSON_AddNumberToObject(o, "fold_half_wavelength_m", r->fold_half_wavelength_m);
+    cJSON_AddNumberToObject(o, "effective_crush_ratio", r->effective_crush_ratio);
+    cJSON_AddNumberToObject(o, "fold_stroke_m", r->fold_stroke_m);
+    cJSON_AddItemToObject(o, "usable_stroke_m",
+                          m->l_m > 0 ? cJSON_CreateNumber(r->usable_stroke_m) : cJSON_CreateNull());
+    cJSON_AddItemToObject(o, "folds", m->l_m > 0 ? cJSON_CreateNumber(r->folds) : cJSON_CreateNull());
+    return o;
+}
+
+static void print_summary(const aems_crush_member *m, const aems_crush_result *r)
+{
+    printf("tube %g x %g x %g mm, C %.2f mm, C/t %.2f%s\n", m->b_m * 1e3, m->h_m * 1e3,
+           m->t_m * 1e3, r->c_m * 1e3, r->c_over_t,
+           r->extrapolated ? " (outside the tested C/t 7-32: extrapolated)" : "");
+    printf("mode %s (%s), flow stress %.2f MPa, M0 %.3f N\n", aems_crush_mode_name(r->mode),
+           r->mode_forced ? "forced" : "auto rule", r->flow_stress_Pa / 1e6, r->m0_N);
+    printf("Pm static %.4f kN (symmetric %.4f, mixed %.4f, extensional %.4f kN)\n",
+           r->pm_static_N / 1e3, r->pm_symmetric_N / 1e3, r->pm_mixed_N / 1e3,
+           r->pm_extensional_N / 1e3);
+    printf("V %g m/s: strain rate %.4g 1/s, rate factor %.4f, Pm dynamic %.4f kN\n",
+           r->closing_speed_m_per_s, r->strain_rate_per_s, r->rate_factor, r->pm_dynamic_N / 1e3);
+    printf("fold half-wavelength H %.3f mm, effective crush ratio %.2f, crush per fold %.3f mm\n",
+           r->fold_half_wavelength_m * 1e3, r->effective_crush_ratio, r->fold_stroke_m * 1e3);
+    if (m->l_m > 0)
+        printf("length %g mm: usable stroke %.1f mm, %.1f folds\n", m->l_m * 1e3,
+               r->usable_stroke_m * 1e3, r->folds);
+}
+
+int aems_cli_crush(int argc, char **argv)
+{
+    struct option longopts[N_CRUSH_OPTIONS + 1];
+    for (size_t i = 0; i < N_CRUSH_OPTIONS; i++)
+        longopts[i] = (struct option){crush_options[i].name, crush_options[i].has_arg, NULL,
+                                      crush_options[i].id};
+    longopts[N_CRUSH_OPTIONS] = (struct option){NULL, 0, NULL, 0};
+
+    aems_crush_member m;
+    aems_crush_member_init(&m);
+    aems_crush_options opt = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
+    double v = 0.0;
+    int json = 0, have_b = 0, have_h = 0, have_t = 0, have_su = 0;
+    optind = 0; /* glibc: full re-initialisation */
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+        const char *name = NULL;
+        double *dst = NULL;
+        for (size_t i = 0; i < N_CRUSH_OPTIONS; i++)
+            if (crush_options[i].id == c)
+                name = crush_options[i].name;
+        char optname[32];
+        snprintf(optname, sizeof optname, "--%s", name ? name : "?");
+        switch (c) {
+        case OPT_B: dst = &m.b_m; have_b = 1; break;
+        case OPT_H: dst = &m.h_m; have_h = 1; break;
+        case OPT_T: dst = &m.t_m; have_t = 1; break;
+        case OPT_L: dst = &m.l_m; break;
+        case OPT_SU: dst = &m.su_Pa; have_su = 1; break;
+        case OPT_SY: dst = &m.sy_Pa; break;
+        case OPT_E: dst = &m.e_Pa; break;
+        case OPT_V: dst = &v; break;
+        case OPT_RATE:
+            if (parse_rate(optarg, &m.rate_d_per_s, &m.rate_q) != 0)
+                return AEMS_EXIT_INPUT;
+            continue;
+        case OPT_MODE:
+            if (aems_crush_mode_parse(optarg, &opt.mode) != AEMS_OK) {
+                fprintf(stderr, "aems crush: --mode: '%s' is not auto, symmetric, mixed or "
+                        "extensional\n", optarg);
+                return AEMS_EXIT_INPUT;
+            }
+            continue;
+        case OPT_FLOW:
+            if (aems_flow_stress_parse(optarg, &opt.flow) != AEMS_OK) {
+                fprintf(stderr, "aems crush: --flow: '%s' is not ultimate, mean or yield\n",
+                        optarg);
+                return AEMS_EXIT_INPUT;
+            }
+            continue;
+        case OPT_JSON: json = 1; continue;
+        case OPT_HELP: usage(stdout); return AEMS_EXIT_OK;
+        default:
+            if (optopt && optopt != '?')
+                fprintf(stderr, "aems crush: %s needs a value\n",
+                        argv[optind - 1] ? argv[optind - 1] : "option");
+            else
+                fprintf(stderr, "aems crush: unknown option '%s'\n", argv[optind - 1]);
+            usage(stderr);
+            return AEMS_EXIT_INPUT;
+        }
+        if (cli_parse_double(optname, optarg, dst) != 0)
+            return AEMS_EXIT_INPUT;
+    }
+    if (optind < argc) {
+        fprintf(stderr, "aems crush: unexpected argument '%s'\n", argv[optind]);
+        return AEMS_EXIT_INPUT;
+    }
+    const char *missing = !have_b ? "--b" : !have_h ? "--h" : !have_t ? "--t" : !have_su ? "--su"
+                                                                                  : NULL;
+    if (missing) {
+        fprintf(stderr, "aems crush: %s is required (aems crush --help)\n", missing);
+        return AEMS_EXIT_INPUT;
+    }
+    aems_error err;
+    aems_crush_result r;
+    if (aems_crush_compute(&m, &opt, v, &r, &err) != AEMS_OK) {
+        /* the message starts with the field, which is the option's name */
+        fprintf(stderr, "aems crush: --%s\n", err.message);
+        return AEMS_EXIT_INPUT;
+    }
+    if (json) {
+        if (cli_print_json(result_json(&m, &opt, &r)) != 0) {
+            fprintf(stderr, "aems crush: cannot print the JSON result\n");
+            return AEMS_EXIT_INTERNAL;
+        }
+    } else {
+        print_summary(&m, &r);
+    }
+    return AEMS_EXIT_OK;
+}

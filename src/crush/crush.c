@@ -1,0 +1,212 @@
+/* crush.c — the mean crushing force of a progressively folding rectangular tube (issue 13,
+ * spec crush-model.md §1, docs/crush-model.md). Each law is one formula of the spec's table;
+ * the sources are cited at each function and in include/aems/crush.h. */
+#include <math.h>
+#include <string.h>
+
+#include "aems/crush.h"
+
+static const char *const mode_names[] = {"auto", "symmetric", "mixed", "extensional"};
+static const char *const flow_names[] = {"ultimate", "mean", "yield"};
+
+const char *aems_crush_mode_name(int mode)
+{
+    return mode >= 0 && mode < 4 ? mode_names[mode] : NULL;
+}
+
+int aems_crush_mode_parse(const char *s, aems_crush_mode *out)
+{
+    for (int k = 0; s && k < 4; k++)
+        if (!strcmp(s, mode_names[k])) {
+            *out = (aems_crush_mode)k;
+            return AEMS_OK;
+        }
+    return AEMS_EINVAL;
+}
+
+const char *aems_flow_stress_name(int flow)
+{
+    return flow >= 0 && flow < 3 ? flow_names[flow] : NULL;
+}
+
+int aems_flow_stress_parse(const char *s, aems_flow_stress *out)
+{
+    for (int k = 0; s && k < 3; k++)
+        if (!strcmp(s, flow_names[k])) {
+            *out = (aems_flow_stress)k;
+            return AEMS_OK;
+        }
+    return AEMS_EINVAL;
+}
+
+/* W&A 1983 eqs. 7.1–7.4: a rectangular tube b × h folds like a square tube of side (b + h)/2. */
+double aems_crush_mean_side_m(double b_m, double h_m)
+{
+    return 0.5 * (b_m + h_m);
+}
+
+double aems_crush_m0_N(double sigma0_Pa, double t_m)
+{
+    return 0.25 * sigma0_Pa * t_m * t_m;
+}
+
+/* Symmetric mode: Pm = 52.22 M0 (C/t)^(1/3) = 13.06 σ0 t^(5/3) C^(1/3); 52.22 = 38.12/0.73,
+ * W&A 1983's super-folding element with Abramowicz 1983's effective crushing distance 0.73
+ * (A&J 1986). */
+double aems_crush_pm_symmetric_N(double sigma0_Pa, double t_m, double c_m)
+{
+    return 52.22 * aems_crush_m0_N(sigma0_Pa, t_m) * cbrt(c_m / t_m);
+}
+
+/* Asymmetric mixed mode B: Pm = M0 [45.90 (C/t)^(1/3) + 1.75 (C/t)^(2/3) + 1.02]
+ * (A&J 1984 eq. 33, with the effective crushing distance 0.77 of A&J 1986). */
+double aems_crush_pm_mixed_N(double sigma0_Pa, double t_m, double c_m)
+{
+    double x = cbrt(c_m / t_m);
+    return aems_crush_m0_N(sigma0_Pa, t_m) * (45.90 * x + 1.75 * x * x + 1.02);
+}
+
+/* Extensional mode (thick walls): Pm = M0 [32.64 (C/t)^(1/2) + 8.16] (A&J 1986). */
+double aems_crush_pm_extensional_N(double sigma0_Pa, double t_m, double c_m)
+{
+    return aems_crush_m0_N(sigma0_Pa, t_m) * (32.64 * sqrt(c_m / t_m) + 8.16);
+}
+
+/* Extensional below the C/t where its force equals the symmetric one, symmetric above
+ * (docs/crush-model.md "Mode rule"). */
+aems_crush_mode aems_crush_mode_auto(double c_over_t)
+{
+    return c_over_t < AEMS_CRUSH_CT_EXTENSIONAL_MAX ? AEMS_CRUSH_EXTENSIONAL
+                                                    : AEMS_CRUSH_SYMMETRIC;
+}
+
+/* δe/2H: 0.73 for the symmetric mode (Abramowicz 1983), 0.77 for the others (A&J 1986). */
+double aems_crush_effective_ratio(aems_crush_mode mode)
+{
+    return mode == AEMS_CRUSH_SYMMETRIC ? 0.73 : 0.77;
+}
+
+/* H = 0.99 t^(1/3) C^(2/3) (W&A 1983). */
+double aems_crush_fold_half_wavelength_m(double t_m, double c_m)
+{
+    return 0.99 * cbrt(t_m) * cbrt(c_m * c_m);
+}
+
+/* ε̇ = k V/C (A&J 1986): k = 0.33 symmetric, 0.39 mixed, 0.25 extensional. */
+double aems_crush_strain_rate_per_s(aems_crush_mode mode, double v_m_per_s, double c_m)
+{
+    double k = mode == AEMS_CRUSH_MIXED ? 0.39 : mode == AEMS_CRUSH_EXTENSIONAL ? 0.25 : 0.33;
+    return k * v_m_per_s / c_m;
+}
+
+/* Cowper–Symonds, applied to the whole Pm (A&J 1986): 1 + (ε̇/D)^(1/q). */
+double aems_crush_rate_factor(double strain_rate_per_s, double d_per_s, double q)
+{
+    if (!(strain_rate_per_s > 0))
+        return 1.0;
+    return 1.0 + pow(strain_rate_per_s / d_per_s, 1.0 / q);
+}
+
+void aems_crush_member_init(aems_crush_member *m)
+{
+    memset(m, 0, sizeof *m);
+    m->rate_d_per_s = AEMS_CRUSH_RATE_D_PER_S;
+    m->rate_q = AEMS_CRUSH_RATE_Q;
+}
+
+static int positive(double v)
+{
+    return isfinite(v) && v > 0;
+}
+
+static int non_negative(double v)
+{
+    return isfinite(v) && v >= 0;
+}
+
+int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
+                     double v_m_per_s, aems_error *err)
+{
+    static const aems_crush_options defaults = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
+    if (!opt)
+        opt = &defaults;
+    if (!aems_crush_mode_name(opt->mode))
+        return aems_error_set(err, AEMS_EINVAL, "mode: %d is not auto, symmetric, mixed or "
+                              "extensional", (int)opt->mode);
+    if (!aems_flow_stress_name(opt->flow))
+        return aems_error_set(err, AEMS_EINVAL, "flow: %d is not ultimate, mean or yield",
+                              (int)opt->flow);
+    const struct {
+        const char *name;
+        double v;
+        int need_positive;
+    } f[] = {{"b", m->b_m, 1},          {"h", m->h_m, 1},           {"t", m->t_m, 1},
+             {"su", m->su_Pa, 1},       {"rate D", m->rate_d_per_s, 1},
+             {"rate q", m->rate_q, 1},  {"l", m->l_m, 0},           {"sy", m->sy_Pa, 0},
+             {"e", m->e_Pa, 0},         {"v", v_m_per_s, 0}};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+        if (f[i].need_positive ? !positive(f[i].v) : !non_negative(f[i].v))
+            return aems_error_set(err, AEMS_EINVAL, "%s: %g must be a finite number %s 0",
+                                  f[i].name, f[i].v, f[i].need_positive ? ">" : ">=");
+    double half = 0.5 * fmin(m->b_m, m->h_m);
+    if (m->t_m >= half)
+        return aems_error_set(err, AEMS_EINVAL, "t: %g m must be below min(b, h)/2 = %g m",
+                              m->t_m, half);
+    if (m->su_Pa < m->sy_Pa)
+        return aems_error_set(err, AEMS_EINVAL, "su: %g Pa is below sy = %g Pa", m->su_Pa,
+                              m->sy_Pa);
+    if (opt->flow != AEMS_FLOW_ULTIMATE && !(m->sy_Pa > 0))
+        return aems_error_set(err, AEMS_EINVAL, "sy: flow stress '%s' needs the yield stress",
+                              aems_flow_stress_name(opt->flow));
+    return AEMS_OK;
+}
+
+static double flow_stress_Pa(const aems_crush_member *m, aems_flow_stress flow)
+{
+    switch (flow) {
+    case AEMS_FLOW_YIELD:
+        return m->sy_Pa;
+    case AEMS_FLOW_MEAN:
+        return 0.5 * (m->sy_Pa + m->su_Pa);
+    default:
+        return m->su_Pa;
+    }
+}
+
+int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt,
+                       double v_m_per_s, aems_crush_result *out, aems_error *err)
+{
+    static const aems_crush_options defaults = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
+    if (!opt)
+        opt = &defaults;
+    memset(out, 0, sizeof *out);
+    int rc = aems_crush_check(m, opt, v_m_per_s, err);
+    if (rc != AEMS_OK)
+        return rc;
+    double c = aems_crush_mean_side_m(m->b_m, m->h_m), t = m->t_m;
+    double s0 = flow_stress_Pa(m, opt->flow);
+    out->c_m = c;
+    out->c_over_t = c / t;
+    out->extrapolated =
+        out->c_over_t < AEMS_CRUSH_CT_TESTED_MIN || out->c_over_t > AEMS_CRUSH_CT_TESTED_MAX;
+    out->mode_forced = opt->mode != AEMS_CRUSH_AUTO;
+    out->mode = out->mode_forced ? opt->mode : aems_crush_mode_auto(out->c_over_t);
+    out->flow_stress_Pa = s0;
+    out->m0_N = aems_crush_m0_N(s0, t);
+    out->pm_symmetric_N = aems_crush_pm_symmetric_N(s0, t, c);
+    out->pm_mixed_N = aems_crush_pm_mixed_N(s0, t, c);
+    out->pm_extensional_N = aems_crush_pm_extensional_N(s0, t, c);
+    out->pm_static_N = out->mode == AEMS_CRUSH_SYMMETRIC ? out->pm_symmetric_N
+                       : out->mode == AEMS_CRUSH_MIXED   ? out->pm_mixed_N
+                                                         : out->pm_extensional_N;
+    out->closing_speed_m_per_s = v_m_per_s;
+    out->strain_rate_per_s = aems_crush_strain_rate_per_s(out->mode, v_m_per_s, c);
+    out->rate_factor = aems_crush_rate_factor(out->strain_rate_per_s, m->rate_d_per_s, m->rate_q);
+    out->pm_dynamic_N = out->pm_static_N * out->rate_factor;
+    out->fold_half_wavelength_m = aems_crush_fold_half_wavelength_m(t, c);
+    out->effective_crush_ratio = aems_crush_effective_ratio(out->mode);
+    out->fold_stroke_m = out->effective_crush_ratio * 2.0 * out->fold_half_wavelength_m;
+    out->usable_stroke_m = out->effective_crush_ratio * m->l_m;
+    out->folds = m->l_m / (2.0 * out->fold_half_wavelength_m);
+    return AEMS_OK;
+}

@@ -1,0 +1,96 @@
+#!/bin/sh
+# t_crush_cli.sh — `aems crush` (issue 13 item 2): the JSON keys and values for the paper's
+# Table 5 member and an A&J 1986 test, the summary, --help from the option table, and every
+# bad input exiting 2 with a message naming the option and nothing on stdout.
+set -u
+AEMS=${AEMS:-build/aems}
+PY=/usr/bin/python3
+[ -x "$PY" ] || { echo "no $PY"; exit 77; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# 1. Table 5's k1p (90 x 150 x 1.5 mm, su 300 MPa) at 10 m/s, length 350 mm.
+"$AEMS" crush --b 0.09 --h 0.15 --t 1.5e-3 --su 300e6 --sy 180e6 --v 10 --l 0.35 --json \
+  >"$tmp/k1p.json" || fail "crush --json exit $?"
+"$PY" - "$tmp/k1p.json" <<'EOF' || fail "k1p JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+for k in ["mode", "pm_static_N", "pm_dynamic_N", "fold_half_wavelength_m", "strain_rate_per_s",
+          "flow_stress_Pa", "effective_crush_ratio", "usable_stroke_m", "c_over_t",
+          "extrapolated", "rate_factor"]:
+    assert k in d, k
+assert d["mode"] == "symmetric" and d["mode_forced"] is False
+assert round(d["pm_static_N"] / 1e3, 2) == 37.97, d["pm_static_N"]
+assert round(d["pm_dynamic_N"] / d["pm_static_N"], 3) == 1.244
+assert abs(d["strain_rate_per_s"] - 27.5) < 1e-12
+assert d["flow_stress_Pa"] == 300e6 and d["effective_crush_ratio"] == 0.73
+assert abs(d["usable_stroke_m"] - 0.2555) < 1e-12
+assert round(d["fold_half_wavelength_m"] * 1e3, 2) == 27.57
+assert d["c_over_t"] == 80 and d["extrapolated"] is True
+EOF
+
+# 2. A&J 1986 A9 (square, c 8.76 mm, t 1.25 mm, 502.9 MPa): extensional by the rule, 18.58 kN;
+# V = 0 (the default) gives the static force; forcing symmetric changes the force.
+"$AEMS" crush --b 8.76e-3 --h 8.76e-3 --t 1.25e-3 --su 502.9e6 --json >"$tmp/a9.json" \
+  || fail "A9 exit $?"
+"$AEMS" crush --b 8.76e-3 --h 8.76e-3 --t 1.25e-3 --su 502.9e6 --mode symmetric --json \
+  >"$tmp/a9s.json" || fail "A9 symmetric exit $?"
+"$PY" - "$tmp/a9.json" "$tmp/a9s.json" <<'EOF' || fail "A9 JSON"
+import json, sys
+d = json.load(open(sys.argv[1])); s = json.load(open(sys.argv[2]))
+assert d["mode"] == "extensional", d["mode"]
+assert round(d["pm_static_N"] / 1e3, 2) == 18.58, d["pm_static_N"]
+assert d["pm_dynamic_N"] == d["pm_static_N"] and d["strain_rate_per_s"] == 0
+assert d["usable_stroke_m"] is None
+assert s["mode"] == "symmetric" and s["mode_forced"] is True
+assert s["pm_static_N"] > d["pm_static_N"]
+EOF
+
+# 3. --flow mean, --rate: the flow stress and the rate law follow.
+"$AEMS" crush --b 0.09 --h 0.15 --t 1e-3 --su 300e6 --sy 180e6 --flow mean --v 10 \
+  --rate 40.4,5 --json >"$tmp/mean.json" || fail "flow mean exit $?"
+"$PY" - "$tmp/mean.json" <<'EOF' || fail "flow mean JSON"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["flow_stress_Pa"] == 240e6
+assert abs(d["rate_factor"] - (1 + (0.33 * 10 / 0.12 / 40.4) ** 0.2)) < 1e-12
+assert d["input"]["rate_d_per_s"] == 40.4 and d["input"]["rate_q"] == 5
+EOF
+
+# 4. The readable summary and --help (every option of the table listed).
+"$AEMS" crush --b 0.09 --h 0.15 --t 1.5e-3 --su 300e6 --v 10 >"$tmp/sum.txt" || fail "summary"
+grep -q "Pm static 37.9703 kN" "$tmp/sum.txt" || fail "summary: $(cat "$tmp/sum.txt")"
+grep -q "extrapolated" "$tmp/sum.txt" || fail "summary does not say extrapolated"
+"$AEMS" crush --help >"$tmp/help.txt" || fail "--help exit $?"
+for o in --b --h --t --su --sy --l --e --v --rate --mode --flow --json --help; do
+  grep -q -- "  $o" "$tmp/help.txt" || fail "--help lacks $o"
+done
+
+# 5. Bad input: exit 2, the option named on stderr, nothing on stdout.
+ok="--b 0.09 --h 0.15 --t 1e-3 --su 300e6"
+bad() {
+  want=$1; shift
+  "$AEMS" crush "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "crush $* exit $rc, want 2"
+  [ ! -s "$tmp/out" ] || fail "crush $*: stdout not empty"
+  grep -q -- "$want" "$tmp/err" || fail "crush $*: stderr '$(cat "$tmp/err")' lacks '$want'"
+}
+bad "--t: 0.045 m must be below min(b, h)/2" --b 0.09 --h 0.15 --t 0.045 --su 300e6
+bad "--t: 0.08 m must be below" --b 0.09 --h 0.15 --t 0.08 --su 300e6
+bad "--b: -0.09 must be a finite number > 0" --b -0.09 --h 0.15 --t 1e-3 --su 300e6
+bad "--t: 'nan' is not a finite number" --b 0.09 --h 0.15 --t nan --su 300e6
+bad "--h: 'x' is not a finite number" --b 0.09 --h x --t 1e-3 --su 300e6
+bad "--su: 1.5e+08 Pa is below sy = 1.8e+08 Pa" $ok --su 150e6 --sy 180e6
+bad "--mode: 'diamond' is not auto, symmetric, mixed or extensional" $ok --mode diamond
+bad "--flow: 'tensile' is not ultimate, mean or yield" $ok --flow tensile
+bad "--sy: flow stress 'yield' needs the yield stress" $ok --flow yield
+bad "--v: -3 must be a finite number >= 0" $ok --v -3
+bad "--rate: '6844' is not D,Q" $ok --rate 6844
+bad "--rate D: 0 must be a finite number > 0" $ok --rate 0,3.91
+bad "--su is required" --b 0.09 --h 0.15 --t 1e-3
+bad "unknown option '--width'" $ok --width 3
+bad "--v needs a value" $ok --v
+bad "unexpected argument 'extra'" $ok extra
+exit 0

@@ -1,0 +1,295 @@
+/* test_crush.c — the crush stage (issue 13): the spec's check values (A&J 1986 C9, D3, E9, E10,
+ * A9, B2 to their printed 4 digits), the paper's Table 5 members (static Pm, the rate factor,
+ * the region sums), the ends of the mode rule, V = 0, the flow-stress choices, bad input. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "aems/crush.h"
+
+static void assert_abs(double got, double want, double tol)
+{
+    if (!(fabs(got - want) <= tol))
+        fail_msg("got %.10g, want %.10g (abs tol %g)", got, want, tol);
+}
+
+static void assert_rel(double got, double want, double rel)
+{
+    if (!(fabs(got - want) <= rel * fabs(want)))
+        fail_msg("got %.15g, want %.15g (rel tol %g)", got, want, rel);
+}
+
+static void assert_contains(const char *text, const char *part)
+{
+    if (!strstr(text, part))
+        fail_msg("message '%s' does not contain '%s'", text, part);
+}
+
+/* A square tube of side c, wall t, ultimate stress su (A&J's σ0). */
+static aems_crush_member square(double c_m, double t_m, double su_Pa)
+{
+    aems_crush_member m;
+    aems_crush_member_init(&m);
+    m.b_m = m.h_m = c_m;
+    m.t_m = t_m;
+    m.su_Pa = su_Pa;
+    return m;
+}
+
+/* The paper's Table 5 member: 90 x 150 mm, σy 180 MPa, σu 300 MPa, E 210 GPa. */
+static aems_crush_member table5(double t_m, double l_m)
+{
+    aems_crush_member m;
+    aems_crush_member_init(&m);
+    m.b_m = 0.09;
+    m.h_m = 0.15;
+    m.t_m = t_m;
+    m.l_m = l_m;
+    m.sy_Pa = 180e6;
+    m.su_Pa = 300e6;
+    m.e_Pa = 210e9;
+    return m;
+}
+
+static void test_check_values(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        double c_mm, t_mm, s0_MPa;
+        aems_crush_mode mode;
+        double pm_kN;
+    } cases[] = {
+        {"C9", 17.09, 1.00, 414.2, AEMS_CRUSH_SYMMETRIC, 13.93},
+        {"D3", 18.18, 0.91, 413.3, AEMS_CRUSH_SYMMETRIC, 12.12},
+        {"E9", 36.45, 1.65, 315.6, AEMS_CRUSH_SYMMETRIC, 31.47},
+        {"E10", 36.45, 1.63, 315.6, AEMS_CRUSH_SYMMETRIC, 30.84},
+        {"A9", 8.76, 1.25, 502.9, AEMS_CRUSH_EXTENSIONAL, 18.58},
+        {"B2", 11.46, 1.28, 426.8, AEMS_CRUSH_EXTENSIONAL, 18.50},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        aems_crush_member m = square(cases[i].c_mm * 1e-3, cases[i].t_mm * 1e-3,
+                                     cases[i].s0_MPa * 1e6);
+        aems_crush_result r;
+        aems_error err;
+        /* forced mode: the mode A&J printed */
+        aems_crush_options opt = {cases[i].mode, AEMS_FLOW_ULTIMATE};
+        assert_int_equal(aems_crush_compute(&m, &opt, 0.0, &r, &err), AEMS_OK);
+        if (!(fabs(r.pm_static_N / 1e3 - cases[i].pm_kN) < 0.005))
+            fail_msg("%s: Pm %.4f kN, printed %.2f kN", cases[i].name, r.pm_static_N / 1e3,
+                     cases[i].pm_kN);
+        /* the automatic rule chooses the same mode for every one of them */
+        assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &r, &err), AEMS_OK);
+        if (r.mode != cases[i].mode)
+            fail_msg("%s: auto mode %s at C/t %.3f, A&J %s", cases[i].name,
+                     aems_crush_mode_name(r.mode), r.c_over_t, aems_crush_mode_name(cases[i].mode));
+        if (!(fabs(r.pm_static_N / 1e3 - cases[i].pm_kN) < 0.005))
+            fail_msg("%s auto: Pm %.4f kN", cases[i].name, r.pm_static_N / 1e3);
+        assert_false(r.extrapolated);
+    }
+}
+
+/* Spec §1: 37.97 / 26.18 / 19.32 kN for t = 1.5 / 1.2 / 1.0 mm, x1.244 at V = 10 m/s; region
+ * sums 79.8 kN (k1p 1.5 + k1ppp 1.2 mm) and 48.1 kN (k2p, k2pp 1.0 mm). */
+static void test_table5_members(void **state)
+{
+    (void)state;
+    const double t_mm[4] = {1.5, 1.2, 1.0, 1.0}, want_kN[4] = {37.97, 26.18, 19.32, 19.32};
+    const double l_m[4] = {0.35, 0.35, 0.75, 0.75};
+    double dyn[4];
+    for (int i = 0; i < 4; i++) {
+        aems_crush_member m = table5(t_mm[i] * 1e-3, l_m[i]);
+        aems_crush_result r;
+        aems_error err;
+        assert_int_equal(aems_crush_compute(&m, NULL, 10.0, &r, &err), AEMS_OK);
+        assert_int_equal(r.mode, AEMS_CRUSH_SYMMETRIC);
+        assert_true(r.extrapolated); /* C/t 80..120 */
+        assert_abs(r.pm_static_N / 1e3, want_kN[i], 0.005);
+        assert_abs(r.rate_factor, 1.244, 0.0005);
+        assert_rel(r.strain_rate_per_s, 0.33 * 10.0 / 0.12, 1e-15);
+        assert_rel(r.pm_dynamic_N, r.pm_static_N * r.rate_factor, 1e-15);
+        assert_rel(r.usable_stroke_m, 0.73 * l_m[i], 1e-15);
+        assert_rel(r.fold_half_wavelength_m, 0.99 * cbrt(t_mm[i] * 1e-3) * cbrt(0.12 * 0.12),
+                   1e-15);
+        assert_rel(r.fold_stroke_m, 0.73 * 2.0 * r.fold_half_wavelength_m, 1e-15);
+        dyn[i] = r.pm_dynamic_N;
+    }
+    assert_abs((dyn[0] + dyn[1]) / 1e3, 79.8, 0.05);
+    assert_abs((dyn[2] + dyn[3]) / 1e3, 48.1, 0.05);
+    /* H of the 1.5 mm wall: 0.99 (1.5)^(1/3) (120)^(2/3) = 27.57 mm */
+    aems_crush_member m = table5(1.5e-3, 0.35);
+    aems_crush_result r;
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &r, NULL), AEMS_OK);
+    assert_abs(r.fold_half_wavelength_m * 1e3, 27.57, 0.005);
+}
+
+/* The rule's switch lies where the extensional and symmetric forces are equal, so the static
+ * force is continuous; just below it the mode is extensional, at and above it symmetric. */
+static void test_mode_rule_ends(void **state)
+{
+    (void)state;
+    const double x = AEMS_CRUSH_CT_EXTENSIONAL_MAX;
+    assert_rel(aems_crush_pm_extensional_N(300e6, 1e-3, x * 1e-3),
+               aems_crush_pm_symmetric_N(300e6, 1e-3, x * 1e-3), 1e-13);
+    assert_int_equal(aems_crush_mode_auto(x * (1 - 1e-9)), AEMS_CRUSH_EXTENSIONAL);
+    assert_int_equal(aems_crush_mode_auto(x), AEMS_CRUSH_SYMMETRIC);
+    assert_int_equal(aems_crush_mode_auto(x * (1 + 1e-9)), AEMS_CRUSH_SYMMETRIC);
+    /* extensional below the switch is the lower of the two, symmetric above it */
+    assert_true(aems_crush_pm_extensional_N(300e6, 1e-3, 9e-3) <
+                aems_crush_pm_symmetric_N(300e6, 1e-3, 9e-3));
+    assert_true(aems_crush_pm_symmetric_N(300e6, 1e-3, 12e-3) <
+                aems_crush_pm_extensional_N(300e6, 1e-3, 12e-3));
+    /* through compute, on both sides of the switch (square tube, t 1 mm) */
+    aems_crush_result lo, hi;
+    aems_crush_member m = square(x * 1e-3 * (1 - 1e-12), 1e-3, 300e6);
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &lo, NULL), AEMS_OK);
+    m = square(x * 1e-3 * (1 + 1e-12), 1e-3, 300e6);
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &hi, NULL), AEMS_OK);
+    assert_int_equal(lo.mode, AEMS_CRUSH_EXTENSIONAL);
+    assert_int_equal(hi.mode, AEMS_CRUSH_SYMMETRIC);
+    assert_rel(lo.pm_static_N, hi.pm_static_N, 1e-9);
+    assert_rel(lo.effective_crush_ratio, 0.77, 1e-15);
+    assert_rel(hi.effective_crush_ratio, 0.73, 1e-15);
+    /* the symmetric and mixed forces are equal at C/t = 40.78 (x = 3.442): mixed is the
+     * lower below, symmetric above (A&J 1984) */
+    assert_true(aems_crush_pm_mixed_N(300e6, 1e-3, 30e-3) <
+                aems_crush_pm_symmetric_N(300e6, 1e-3, 30e-3));
+    assert_true(aems_crush_pm_mixed_N(300e6, 1e-3, 50e-3) >
+                aems_crush_pm_symmetric_N(300e6, 1e-3, 50e-3));
+    /* the tested range: extrapolated outside 7..32 */
+    m = square(6.9e-3, 1e-3, 300e6);
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &lo, NULL), AEMS_OK);
+    assert_true(lo.extrapolated);
+    m = square(32e-3, 1e-3, 300e6);
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &lo, NULL), AEMS_OK);
+    assert_false(lo.extrapolated);
+    m = square(32.1e-3, 1e-3, 300e6);
+    assert_int_equal(aems_crush_compute(&m, NULL, 0.0, &lo, NULL), AEMS_OK);
+    assert_true(lo.extrapolated);
+}
+
+static void test_static_speed(void **state)
+{
+    (void)state;
+    for (int mode = 1; mode <= 3; mode++) {
+        aems_crush_member m = table5(1.2e-3, 0.35);
+        aems_crush_options opt = {(aems_crush_mode)mode, AEMS_FLOW_ULTIMATE};
+        aems_crush_result r;
+        assert_int_equal(aems_crush_compute(&m, &opt, 0.0, &r, NULL), AEMS_OK);
+        assert_true(r.strain_rate_per_s == 0.0);
+        assert_true(r.rate_factor == 1.0);
+        assert_true(r.pm_dynamic_N == r.pm_static_N);
+        assert_true(r.mode_forced);
+        assert_int_equal(r.mode, mode);
+    }
+    /* the strain-rate constants of each mode and the Cowper–Symonds factor by hand */
+    assert_rel(aems_crush_strain_rate_per_s(AEMS_CRUSH_MIXED, 10.0, 0.1), 39.0, 1e-15);
+    assert_rel(aems_crush_strain_rate_per_s(AEMS_CRUSH_EXTENSIONAL, 10.0, 0.1), 25.0, 1e-15);
+    assert_rel(aems_crush_rate_factor(40.4, 40.4, 5.0), 2.0, 1e-15);
+    assert_rel(aems_crush_rate_factor(6844.0 / 32.0, 6844.0, 5.0), 1.5, 1e-15);
+}
+
+static void test_flow_stress(void **state)
+{
+    (void)state;
+    aems_crush_member m = table5(1.0e-3, 0.75);
+    aems_crush_result r;
+    aems_crush_options opt = {AEMS_CRUSH_AUTO, AEMS_FLOW_MEAN};
+    assert_int_equal(aems_crush_compute(&m, &opt, 0.0, &r, NULL), AEMS_OK);
+    assert_rel(r.flow_stress_Pa, 240e6, 1e-15);
+    assert_abs(r.pm_static_N / 1e3, 19.32 * 0.8, 0.005);
+    opt.flow = AEMS_FLOW_YIELD;
+    assert_int_equal(aems_crush_compute(&m, &opt, 0.0, &r, NULL), AEMS_OK);
+    assert_rel(r.flow_stress_Pa, 180e6, 1e-15);
+    assert_rel(r.m0_N, 180e6 * 1e-6 / 4, 1e-15);
+    /* names round-trip */
+    for (int k = 0; k < 4; k++) {
+        aems_crush_mode md;
+        assert_int_equal(aems_crush_mode_parse(aems_crush_mode_name(k), &md), AEMS_OK);
+        assert_int_equal(md, k);
+    }
+    for (int k = 0; k < 3; k++) {
+        aems_flow_stress f;
+        assert_int_equal(aems_flow_stress_parse(aems_flow_stress_name(k), &f), AEMS_OK);
+        assert_int_equal(f, k);
+    }
+    aems_crush_mode md;
+    assert_int_equal(aems_crush_mode_parse("diamond", &md), AEMS_EINVAL);
+    assert_int_equal(aems_crush_mode_parse(NULL, &md), AEMS_EINVAL);
+    assert_null(aems_crush_mode_name(4));
+}
+
+static void expect_error(aems_crush_member m, aems_crush_options opt, double v, const char *part)
+{
+    aems_crush_result r;
+    aems_error err;
+    assert_int_equal(aems_crush_compute(&m, &opt, v, &r, &err), AEMS_EINVAL);
+    assert_int_equal(err.code, AEMS_EINVAL);
+    assert_contains(err.message, part);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    const aems_crush_options opt = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
+    aems_crush_member m = table5(1e-3, 0.35);
+    aems_crush_member b = m;
+    b.t_m = 0.045; /* = b/2 */
+    expect_error(b, opt, 0.0, "t: 0.045 m must be below min(b, h)/2 = 0.045 m");
+    b.t_m = 0.05;
+    expect_error(b, opt, 0.0, "t: ");
+    b = m;
+    b.b_m = -0.09;
+    expect_error(b, opt, 0.0, "b: -0.09 must be a finite number > 0");
+    b = m;
+    b.h_m = NAN;
+    expect_error(b, opt, 0.0, "h: ");
+    b = m;
+    b.t_m = 0;
+    expect_error(b, opt, 0.0, "t: 0 must be");
+    b = m;
+    b.su_Pa = 150e6; /* below sy 180 MPa */
+    expect_error(b, opt, 0.0, "su: 1.5e+08 Pa is below sy = 1.8e+08 Pa");
+    b = m;
+    b.sy_Pa = -1;
+    expect_error(b, opt, 0.0, "sy: -1 must be a finite number >= 0");
+    b = m;
+    b.l_m = INFINITY;
+    expect_error(b, opt, 0.0, "l: ");
+    b = m;
+    b.rate_d_per_s = 0;
+    expect_error(b, opt, 0.0, "rate D: ");
+    b = m;
+    b.rate_q = NAN;
+    expect_error(b, opt, 0.0, "rate q: ");
+    expect_error(m, opt, -1.0, "v: -1 must be a finite number >= 0");
+    expect_error(m, opt, NAN, "v: ");
+    aems_crush_options bad = {(aems_crush_mode)7, AEMS_FLOW_ULTIMATE};
+    expect_error(m, bad, 0.0, "mode: 7 is not auto, symmetric, mixed or extensional");
+    bad = (aems_crush_options){AEMS_CRUSH_AUTO, (aems_flow_stress)3};
+    expect_error(m, bad, 0.0, "flow: ");
+    b = m;
+    b.sy_Pa = 0;
+    bad = (aems_crush_options){AEMS_CRUSH_AUTO, AEMS_FLOW_MEAN};
+    expect_error(b, bad, 0.0, "sy: flow stress 'mean' needs the yield stress");
+    /* a failed compute leaves a zeroed result */
+    aems_crush_result r;
+    memset(&r, 0x55, sizeof r);
+    assert_int_equal(aems_crush_compute(&b, &bad, 0.0, &r, NULL), AEMS_EINVAL);
+    assert_true(r.pm_static_N == 0.0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_check_values),   cmocka_unit_test(test_table5_members),
+        cmocka_unit_test(test_mode_rule_ends), cmocka_unit_test(test_static_speed),
+        cmocka_unit_test(test_flow_stress),    cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
