@@ -57,6 +57,7 @@ for case in lsdyna:aems_crash.k abaqus:aems_crash_mesh.inp vtu:aems_model.vtu \
      --element-size 0.01) >/dev/null 2>"$d/e" && fail "$fmt: a write beyond the limit succeeded"
   want="aems export: $d/lim-$fmt/$file: write failed: File too large"
   [ "$(cat "$d/e")" = "$want" ] || fail "$fmt: want '$want', got '$(cat "$d/e")'"
-  [ -z "$(ls -A "$d/lim-$fmt")" ] || fail "$fmt: files left: $(ls -A "$d/lim-$fmt")"
+  [ -e "$d/lim-$fmt" ] && fail "$fmt: the failed export created its folder: $(ls -A "$d/lim-$fmt")"
+  ls -A "$d" | grep -q "^\.aems-staging" && fail "$fmt: a staging folder was left"
 done
 exit 0

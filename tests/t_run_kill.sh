@@ -45,4 +45,22 @@ echo partial >"$tmp/out/.aems-staging-999999999/aems_crash.k"
 kill "$live" 2>/dev/null
 [ -f "$tmp/out/.aems-staging-$live/aems_crash.k" ] || fail "a live run's staging folder was removed"
 [ -e "$tmp/out/.aems-staging-999999999" ] && fail "a dead run's staging folder was left"
+# F08 (issue 12): a symlink named like a dead run's staging folder is never followed (the
+# files of the folder it points to stay), nor is a symlink inside a stale staging folder;
+# a dead run's folder holding anything a staging folder never holds (a subfolder) is left
+mkdir "$tmp/elsewhere" "$tmp/elsewhere2"
+echo precious >"$tmp/elsewhere/thesis.tex"; echo precious >"$tmp/elsewhere2/notes.txt"
+ln -s "$tmp/elsewhere" "$tmp/out/.aems-staging-999999998"
+mkdir "$tmp/out/.aems-staging-999999997" "$tmp/out/.aems-staging-999999996"
+ln -s "$tmp/elsewhere2" "$tmp/out/.aems-staging-999999997/.old"
+ln -s "$tmp/elsewhere2/notes.txt" "$tmp/out/.aems-staging-999999997/aems_crash.k"
+mkdir "$tmp/out/.aems-staging-999999996/sub"; echo keep >"$tmp/out/.aems-staging-999999996/sub/x"
+"$AEMS" run -o "$tmp/out" >/dev/null 2>&1 || fail "run beside a symlinked staging name"
+[ "$(cat "$tmp/elsewhere/thesis.tex" 2>/dev/null)" = precious ] ||
+  fail "a file outside OUTDIR was deleted through a .aems-staging-PID symlink"
+[ "$(cat "$tmp/elsewhere2/notes.txt" 2>/dev/null)" = precious ] ||
+  fail "a file outside OUTDIR was deleted through a symlink inside a staging folder"
+[ -L "$tmp/out/.aems-staging-999999998" ] || fail "the symlink itself was removed"
+[ -e "$tmp/out/.aems-staging-999999997" ] && fail "a stale staging folder holding symlinks was left"
+[ -f "$tmp/out/.aems-staging-999999996/sub/x" ] || fail "a folder that is not a staging folder was emptied"
 echo "t_run_kill: ok"

@@ -336,6 +336,102 @@ static void test_null_error_record(void **state)
     assert_int_equal(aems_atomic_write("/nonexistent-aems-dir/x", "x", 1, NULL), AEMS_EIO);
 }
 
+/* ---- aems_outset: a set of files, all new or all old (issue 12, F09) -------------------- */
+
+extern int (*aems_outset_renameat)(int, const char *, int, const char *);
+static int renames_left;
+static int failing_renameat(int a, const char *b, int c, const char *d)
+{
+    if (renames_left-- <= 0) {
+        errno = EXDEV;
+        return -1;
+    }
+    return renameat(a, b, c, d);
+}
+
+/* Stage files a, b, c, d (new content "new X") into outdir through an outset. */
+static aems_outset *stage_four(const char *outdir)
+{
+    aems_outset *s;
+    aems_error err;
+    assert_int_equal(aems_outset_begin(outdir, &s, &err), AEMS_OK);
+    const char *names[] = {"a", "b", "c", "d"};
+    for (int i = 0; i < 4; i++) {
+        char p[4200], text[16];
+        snprintf(p, sizeof p, "%s/%s", aems_outset_dir(s), names[i]);
+        snprintf(text, sizeof text, "new %s", names[i]);
+        assert_int_equal(aems_atomic_write(p, text, strlen(text), &err), AEMS_OK);
+    }
+    return s;
+}
+
+/* A rename that fails after two files moved: both are put back (a, b old again; c new file
+ * never appears, d untouched), the message says so, no staging folder is left. */
+static void test_outset_rename_fails_half_way(void **state)
+{
+    (void)state;
+    char dir[256], p[300];
+    make_dir(dir, sizeof dir);
+    const char *old[] = {"a", "b", "d"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(p, sizeof p, "%s/%s", dir, old[i]);
+        put_file(p, old[i]);
+    }
+    aems_outset *s = stage_four(dir);
+    aems_error err;
+    renames_left = 2;
+    aems_outset_renameat = failing_renameat;
+    int rc = aems_outset_commit(s, "a", &err); /* order b, c, d, a: fails at d */
+    aems_outset_renameat = renameat;
+    assert_int_equal(rc, AEMS_EIO);
+    snprintf(p, sizeof p, "%s/d", dir);
+    assert_message(&err, p, "the previous files were restored");
+    assert_non_null(strstr(err.message, strerror(EXDEV)));
+    assert_null(strstr(err.message, AEMS_OUTSET_MIXED));
+    for (int i = 0; i < 3; i++) {
+        snprintf(p, sizeof p, "%s/%s", dir, old[i]);
+        assert_file_is(p, old[i]);
+    }
+    assert_int_equal(count_entries(dir), 3); /* c removed again, no staging folder */
+    /* and the same set commits when nothing fails: summary-like "a" last */
+    s = stage_four(dir);
+    assert_int_equal(aems_outset_commit(s, "a", &err), AEMS_OK);
+    snprintf(p, sizeof p, "%s/c", dir);
+    assert_file_is(p, "new c");
+    snprintf(p, sizeof p, "%s/a", dir);
+    assert_file_is(p, "new a");
+    assert_int_equal(count_entries(dir), 4);
+    remove_tree(dir);
+}
+
+/* OUTDIR missing: nothing exists until the commit, which makes it in one rename; an abort
+ * leaves no folder, not even the missing parents. */
+static void test_outset_new_folder(void **state)
+{
+    (void)state;
+    char dir[256], out[300], p[400];
+    make_dir(dir, sizeof dir);
+    snprintf(out, sizeof out, "%s/x/y/out", dir);
+    aems_outset *s = stage_four(out);
+    struct stat st;
+    assert_int_equal(stat(out, &st), -1);
+    aems_outset_abort(s);
+    assert_int_equal(count_entries(dir), 0);
+    s = stage_four(out);
+    aems_error err;
+    assert_int_equal(aems_outset_commit(s, NULL, &err), AEMS_OK);
+    assert_int_equal(count_entries(out), 4);
+    snprintf(p, sizeof p, "%s/b", out);
+    assert_file_is(p, "new b");
+    snprintf(p, sizeof p, "%s/x/y", dir);
+    assert_int_equal(count_entries(p), 1);
+    remove_tree(out);
+    remove_tree(p);
+    snprintf(p, sizeof p, "%s/x", dir);
+    remove_tree(p);
+    remove_tree(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -348,6 +444,8 @@ int main(void)
         cmocka_unit_test(test_read_only_folder),
         cmocka_unit_test(test_final_name_is_folder),
         cmocka_unit_test(test_null_error_record),
+        cmocka_unit_test(test_outset_rename_fails_half_way),
+        cmocka_unit_test(test_outset_new_folder),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

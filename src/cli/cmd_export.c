@@ -4,9 +4,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "aems/export.h"
+#include "aems/io.h"
 #include "aems/layout.h"
 #include "aems/mesh.h"
 #include "aems/design.h"
@@ -200,33 +200,43 @@ int aems_cli_export(int argc, char **argv)
         aems_mesh_free(mesh);
         return AEMS_EXIT_INPUT;
     }
-    struct stat st;
-    if (stat(dir, &st) != 0 && mkdir(dir, 0777) != 0) {
-        perror(dir);
-        aems_mesh_free(mesh);
-        return AEMS_EXIT_INPUT;
-    }
-    size_t dl = strlen(dir) + 64;
-    char *path = malloc(dl);
-    int rc = path ? AEMS_OK : AEMS_ENOMEM;
+    /* every deck into a staging folder, then committed as a set (aems/io.h): a failed
+     * export changes none of the previous files and creates no folder */
+    aems_outset *set = NULL;
+    int rc = aems_outset_begin(dir, &set, &err);
+    const char *stage = rc ? NULL : aems_outset_dir(set);
+    size_t dl = strlen(stage ? stage : dir) + 64;
+    char *path = rc ? NULL : malloc(dl);
+    if (!rc && !path)
+        rc = aems_error_set(&err, AEMS_ENOMEM, "out of memory");
     if (!rc && want_lsdyna) {
-        snprintf(path, dl, "%s/%s", dir, AEMS_EXPORT_LSDYNA);
-        if (!(rc = aems_export_lsdyna(mesh, path, &opt, &err)))
-            printf("wrote %s\n", path);
+        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_LSDYNA);
+        rc = aems_export_lsdyna(mesh, path, &opt, &err);
     }
     if (!rc && want_abaqus) {
-        snprintf(path, dl, "%s/%s", dir, AEMS_EXPORT_ABAQUS);
-        if (!(rc = aems_export_abaqus(mesh, path, AEMS_EXPORT_ABAQUS_MESH, &opt, &err)))
-            printf("wrote %s and %s/%s\n", path, dir, AEMS_EXPORT_ABAQUS_MESH);
+        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_ABAQUS);
+        rc = aems_export_abaqus(mesh, path, AEMS_EXPORT_ABAQUS_MESH, &opt, &err);
     }
     if (!rc && want_vtu) {
-        snprintf(path, dl, "%s/%s", dir, AEMS_EXPORT_VTU);
-        if (!(rc = aems_export_vtu(mesh, path, &opt, &err)))
-            printf("wrote %s\n", path);
+        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_VTU);
+        rc = aems_export_vtu(mesh, path, &opt, &err);
     }
-    if (!rc && want_calculix) {
-        /* CalculiX verification decks: written by the calculix writer (ccx engineer). */
-        if (!(rc = aems_export_calculix(mesh, dir, &opt, &err)))
+    if (!rc && want_calculix) /* CalculiX verification decks (aems verify DIR) */
+        rc = aems_export_calculix(mesh, stage, &opt, &err);
+    if (!rc) {
+        rc = aems_outset_commit(set, NULL, &err);
+    } else {
+        aems_outset_abort_named(set, &err);
+    }
+    if (!rc) {
+        if (want_lsdyna)
+            printf("wrote %s/%s\n", dir, AEMS_EXPORT_LSDYNA);
+        if (want_abaqus)
+            printf("wrote %s/%s and %s/%s\n", dir, AEMS_EXPORT_ABAQUS, dir,
+                   AEMS_EXPORT_ABAQUS_MESH);
+        if (want_vtu)
+            printf("wrote %s/%s\n", dir, AEMS_EXPORT_VTU);
+        if (want_calculix)
             printf("wrote the CalculiX verification decks in %s (check them: aems verify %s)\n",
                    dir, dir);
     }
@@ -235,9 +245,9 @@ int aems_cli_export(int argc, char **argv)
                "(structure %.6g kg)\n", aems_mesh_node_count(mesh), aems_mesh_element_count(mesh),
                aems_mesh_part_count(mesh), mb.total_kg, mb.lms_m1_kg, mb.lms_m2_kg,
                mb.structure_kg);
-    else if (path && strstr(err.message, ": error: "))
+    else if (strstr(err.message, ": error: "))
         fprintf(stderr, "%s\n", err.message); /* FILE:LINE: error: (a template), as is */
-    else if (path)
+    else
         fprintf(stderr, "aems export: %s\n", err.message);
     free(path);
     aems_mesh_free(mesh);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "aems/design.h"
+#include "aems/io.h"
 #include "aems/pipeline.h"
 #include "cli.h"
 
@@ -85,7 +86,10 @@ int aems_cli_run(int argc, char **argv)
     aems_pipeline_files files;
     rc = aems_pipeline_write(&res, outdir, &files, &err);
     if (rc != AEMS_OK) {
-        fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", err.message, outdir);
+        if (strstr(err.message, AEMS_OUTSET_MIXED))
+            fprintf(stderr, "aems run: %s\n", err.message);
+        else
+            fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", err.message, outdir);
         aems_pipeline_result_free(&res);
         return rc == AEMS_EIO ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
     }

@@ -1,9 +1,9 @@
-/* pipeline_write.c — write a computed run into OUTDIR without ever exposing a partial file:
- * everything is rendered in memory first, then written (through aems/io.h) into a staging
- * folder OUTDIR/.aems-staging-PID, and only then each file is renamed over its final name.
- * A run that fails or is killed before the renames leaves OUTDIR's files untouched; one
- * killed during the renames leaves every file whole (old or new). summary.json is renamed
- * last: its presence with this run's content marks a complete run. */
+/* pipeline_write.c — write a computed run into OUTDIR without ever exposing a partial file
+ * or a mixed set: everything small is rendered in memory first, then every file is written
+ * (through aems/io.h) into the staging folder of an aems_outset (OUTDIR/.aems-staging-PID,
+ * or beside OUTDIR when it does not exist yet), and only then the set is committed: all the
+ * new files or, on any failure, all the old ones (aems_outset_commit). summary.json is
+ * renamed last: its presence with this run's content marks a complete run. */
 #include "aems/export.h"
 #include "aems/io.h"
 #include "aems/report.h"
@@ -11,92 +11,15 @@
 
 #include <dirent.h>
 #include <errno.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 typedef struct out_file {
     const char *name;
     char *data;
     size_t len;
 } out_file;
-
-/* mkdir -p */
-static int make_dirs(const char *path, aems_error *err)
-{
-    char buf[4096];
-    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
-        return aems_error_set(err, AEMS_EINVAL, "%s: output path too long", path);
-    for (char *p = buf + 1;; p++) {
-        if (*p == '/' || *p == '\0') {
-            char c = *p;
-            *p = '\0';
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-                return aems_error_set(err, AEMS_EIO, "%s: cannot create folder: %s", buf,
-                                      strerror(errno));
-            *p = c;
-            if (!c)
-                break;
-        }
-    }
-    struct stat st;
-    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
-        return aems_error_set(err, AEMS_EIO, "%s: not a folder", path);
-    return AEMS_OK;
-}
-
-/* Remove a staging folder and the files in it (only regular files: it holds nothing else). */
-static void remove_staging(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *e;
-        while ((e = readdir(d))) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-                continue;
-            char p[4096];
-            if (snprintf(p, sizeof p, "%s/%s", dir, e->d_name) < (int)sizeof p)
-                unlink(p);
-        }
-        closedir(d);
-    }
-    rmdir(dir);
-}
-
-/* Whether the staging folder NAME (.aems-staging-PID) belongs to a run still alive: another
- * process with that PID exists (kill with signal 0 succeeds, or is refused: EPERM). A name
- * that is not of that form counts as stale. */
-static int staging_owner_alive(const char *name)
-{
-    char *end;
-    errno = 0;
-    long pid = strtol(name + 14, &end, 10);
-    if (errno || end == name + 14 || *end != '\0' || pid <= 0 || (pid_t)pid != pid ||
-        (pid_t)pid == getpid())
-        return 0;
-    return kill((pid_t)pid, 0) == 0 || errno == EPERM;
-}
-
-/* Staging folders left by killed runs (.aems-staging-PID whose process is gone) are
- * removed; one of a run that is still writing into the same folder is left alone. */
-static void remove_stale_staging(const char *outdir)
-{
-    DIR *d = opendir(outdir);
-    if (!d)
-        return;
-    struct dirent *e;
-    while ((e = readdir(d))) {
-        if (strncmp(e->d_name, ".aems-staging-", 14) != 0 || staging_owner_alive(e->d_name))
-            continue;
-        char p[4096];
-        if (snprintf(p, sizeof p, "%s/%s", outdir, e->d_name) < (int)sizeof p)
-            remove_staging(p);
-    }
-    closedir(d);
-}
 
 static char *json_text(cJSON *o)
 {
@@ -164,7 +87,7 @@ int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
     out_file out[8];
     size_t n_out = 0;
     int rc = AEMS_OK;
-    char staging[4096] = "";
+    aems_outset *set = NULL;
 
     /* 1. render every small output in memory: nothing is written if any of it fails */
     if (r->stage[AEMS_STAGE_SIMULATE].state == AEMS_STAGE_DONE) {
@@ -195,21 +118,9 @@ int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
     n_out++;
 
     /* 2. write into the staging folder: the decks (streamed), the sweep table, the rest */
-    if ((rc = make_dirs(outdir, err)) != AEMS_OK)
+    if ((rc = aems_outset_begin(outdir, &set, err)) != AEMS_OK)
         goto fail;
-    remove_stale_staging(outdir);
-    if (snprintf(staging, sizeof staging, "%s/.aems-staging-%ld", outdir, (long)getpid()) >=
-        (int)sizeof staging) {
-        staging[0] = '\0';
-        rc = aems_error_set(err, AEMS_EINVAL, "%s: output path too long", outdir);
-        goto fail;
-    }
-    if (mkdir(staging, 0777) != 0) {
-        rc = aems_error_set(err, AEMS_EIO, "%s: cannot create folder: %s", staging,
-                            strerror(errno));
-        staging[0] = '\0';
-        goto fail;
-    }
+    const char *staging = aems_outset_dir(set);
     if ((rc = write_decks(r, staging, err)) != AEMS_OK)
         goto fail;
     if (r->stage[AEMS_STAGE_SWEEP].state == AEMS_STAGE_DONE) {
@@ -256,22 +167,11 @@ int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
         goto fail;
     add_name(files, "summary.json");
 
-    /* 3. commit: rename each file over its final name, summary.json last */
-    for (size_t i = 0; i < files->n; i++) {
-        char from[4200], to[4200];
-        snprintf(from, sizeof from, "%s/%s", staging, files->name[i]);
-        snprintf(to, sizeof to, "%s/%s", outdir, files->name[i]);
-        if (rename(from, to) != 0) {
-            rc = aems_error_set(err, AEMS_EIO, "%s: cannot move into place: %s", to,
-                                strerror(errno));
-            goto fail;
-        }
-    }
-    rmdir(staging);
-    staging[0] = '\0';
+    /* 3. commit the set, summary.json last */
+    rc = aems_outset_commit(set, "summary.json", err);
+    set = NULL;
 fail:
-    if (staging[0])
-        remove_staging(staging);
+    aems_outset_abort_named(set, err);
     for (size_t i = 0; i < n_out; i++)
         free(out[i].data);
     return rc;
