@@ -21,7 +21,11 @@
 #ifndef AEMS_CRUSH_H
 #define AEMS_CRUSH_H
 
+#include <stddef.h>
+
+#include "aems/column.h"
 #include "aems/error.h"
+#include "aems/lms.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -136,6 +140,98 @@ int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
 /* Everything for one member at closing speed V (opt NULL: auto mode, flow ultimate). */
 int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt,
                        double v_m_per_s, aems_crush_result *out, aems_error *err);
+
+/* ---- the crush model of a column design (issue 13 item 3, spec §2) ---- */
+
+/* Material and law settings of the crush model for a whole design. */
+typedef struct aems_crush_design_options {
+    aems_crush_options crush; /* mode rule and flow stress */
+    double rate_d_per_s;      /* Cowper–Symonds D (default 6844 s⁻¹) */
+    double rate_q;            /* q (default 3.91) */
+    double tolerance;         /* a region whose Σ n Pm,dyn misses F̄s,j by more: a warning
+                                 (default 0.10) */
+} aems_crush_design_options;
+
+/* Auto mode, flow ultimate, A&J's rate constants, 10 % tolerance. */
+void aems_crush_design_options_default(aems_crush_design_options *o);
+
+/* One member of a sized column design at its gauge thickness. */
+typedef struct aems_crush_member_check {
+    char name[AEMS_MEMBER_NAME_MAX];
+    int region;
+    long count;
+    double t_m;                /* the gauge t_snapped */
+    double pcr_N;              /* P̄cr at t_snapped (eq. 17) */
+    aems_crush_result crush;   /* at the region's closing speed */
+    double pcr_over_pm;        /* P̄cr / Pm,dyn: the member's own s */
+} aems_crush_member_check;
+
+/* One region: what its tubes deliver against its LMS spring. */
+typedef struct aems_crush_region_check {
+    double closing_speed_m_per_s; /* V used for the rate factor */
+    double fp_N, fs_N;            /* the LMS spring's F̄p,j and F̄s,j */
+    double lc_m, p, q;            /* the spring's Lc, p, q */
+    double e_J;                   /* the spring's absorbable energy E_j */
+    double sum_pcr_N;             /* Σ n P̄cr (tubes' peak) */
+    double sum_pm_static_N;       /* Σ n Pm */
+    double sum_pm_dynamic_N;      /* Σ n Pm,dyn (tubes' mean) */
+    double fs_deviation;          /* Σ n Pm,dyn / F̄s,j − 1 */
+    double implied_s;             /* F̄p,j / Σ n Pm,dyn */
+    double usable_stroke_m;       /* min over the members of δe/2H × l */
+    double e_tubes_J;             /* (Lc/2)[q(Σ n P̄cr − Σ n Pm,dyn) + (2 − p) Σ n Pm,dyn] */
+    int force_ok;                 /* |fs_deviation| ≤ tolerance */
+    int stroke_ok;                /* Lc_j ≤ usable stroke */
+} aems_crush_region_check;
+
+#define AEMS_CRUSH_MAX_WARNINGS 8
+typedef struct aems_crush_design_check {
+    double tolerance;
+    size_t n_members;
+    aems_crush_member_check members[AEMS_COLUMN_MAX_MEMBERS];
+    aems_crush_region_check region[2];
+    int any_extrapolated;         /* a member's C/t outside the tested 7..32 */
+    int n_warnings;
+    char warnings[AEMS_CRUSH_MAX_WARNINGS][256]; /* one line each, no newline */
+} aems_crush_design_check;
+
+/* The crush model of a sized column design: each member at its gauge t and its region's
+ * closing speed v_m_per_s[j] (the paper tuning: V0 for both), each region against the LMS
+ * spring of `t` (F̄s,j, F̄p,j, E_j) and case `c` (Lc, p, q). Warnings for a region whose
+ * tubes miss F̄s,j by more than the tolerance, or whose Lc_j exceeds the usable stroke. */
+int aems_crush_check_design(const aems_column_input *ci, const aems_column_result *cr,
+                            const aems_lms_case *c, const aems_lms_tuning *t,
+                            const double v_m_per_s[2], const aems_crush_design_options *o,
+                            aems_crush_design_check *out, aems_error *err);
+
+/* ---- the "crush" tuning (spec §2): LMS springs that are their tubes' envelopes ---- */
+
+#define AEMS_CRUSH_TUNE_MAX_ITERATIONS 30
+
+typedef struct aems_crush_tuned {
+    aems_lms_case lms;             /* the case with s_j = F̄p,j / Σ n Pm,dyn from the tubes */
+    aems_lms_tuning tuning;        /* its tuning: F̄p,j = Σ n P̄cr, F̄s,j = Σ n Pm,dyn */
+    aems_column_input columns;     /* members sized (t_given cleared), fp_N = F̄p,j */
+    double t_m[AEMS_COLUMN_MAX_MEMBERS]; /* exact walls at the solution */
+    double v_m_per_s[2];           /* closing speed of each region at the solution */
+    double energy_residual_rel[2]; /* |E_env(F̄p,j) − E_j| / E_j of the root solve */
+    int iterations;                /* tune → simulate → V rounds until V settled */
+    int converged;                 /* 1 if |ΔV| ≤ 1e-6 m/s within the cap */
+} aems_crush_tuned;
+
+/* Solve the region's F̄p,j by bracketing so that the envelope with F̄s,j = Σ n Pm,dyn(t_i) and
+ * F̄p,j = Σ n P̄cr(t_i) (each t_i from its share of F̄p,j, eq. 17 inverse) absorbs E_j, for
+ * closing speeds v[2] (no LMS run). AEMS_EDESIGN when no wall carries E_j. */
+int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
+                            const aems_crush_design_options *o, const double v_m_per_s[2],
+                            aems_crush_tuned *out, aems_error *err);
+
+/* The crush tuning: start both closing speeds at V0; solve the springs; simulate (lms options
+ * `lo`, history not needed); take each region's closing speed when it starts to crush (k2: v2
+ * at its yield, k1: v1 − v2 at its yield; a spring that never yields keeps its V) and repeat
+ * until the speeds change by ≤ 1e-6 m/s (at most AEMS_CRUSH_TUNE_MAX_ITERATIONS rounds). */
+int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
+                    const aems_crush_design_options *o, const aems_lms_options *lo,
+                    aems_crush_tuned *out, aems_error *err);
 
 #ifdef __cplusplus
 }

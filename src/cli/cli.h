@@ -50,4 +50,17 @@ const char *cli_find_design_arg(int argc, char **argv, const char *const *flags)
 struct aems_fe_input;
 int cli_design_fe_input(const struct aems_design *design, struct aems_fe_input *in);
 
+/* Spring tuning of aems lms/sweep/design/run --tuning: paper (F̄s = F̄p/s, the default) or
+ * crush (each spring the envelope of its tubes, docs/crush-model.md). */
+enum { AEMS_TUNING_PAPER = 0, AEMS_TUNING_CRUSH = 1 };
+int cli_parse_tuning(const char *opt, const char *val, int *tuning);
+
+/* The crush tuning of case `c` with the columns `in` (the design `d` gives the LMS options):
+ * prints "WHO: error: ..." and returns -1 when it cannot be done. */
+struct aems_crush_tuned;
+struct aems_column_input;
+struct aems_lms_case;
+int cli_crush_tune(const char *who, const struct aems_design *d, const struct aems_lms_case *c,
+                   const struct aems_column_input *in, struct aems_crush_tuned *out);
+
 #endif

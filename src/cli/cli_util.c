@@ -8,6 +8,7 @@
 
 #include "aems/design.h"
 #include "aems/pipeline.h"
+#include "aems/crush.h"
 #include "cli.h"
 
 int cli_parse_double(const char *opt, const char *val, double *out)
@@ -127,4 +128,34 @@ int cli_parse_method(const char *opt, const char *val, int *method)
     fprintf(stderr, "aems: %s: '%s' is not a method: adams, bdf or taylor\n", opt,
             val ? val : "");
     return -1;
+}
+
+int cli_parse_tuning(const char *opt, const char *val, int *tuning)
+{
+    if (val && !strcmp(val, "paper"))
+        *tuning = AEMS_TUNING_PAPER;
+    else if (val && !strcmp(val, "crush"))
+        *tuning = AEMS_TUNING_CRUSH;
+    else {
+        fprintf(stderr, "aems: %s: '%s' is not a tuning: paper or crush\n", opt, val ? val : "");
+        return -1;
+    }
+    return 0;
+}
+
+int cli_crush_tune(const char *who, const aems_design *d, const aems_lms_case *c,
+                   const aems_column_input *in, aems_crush_tuned *out)
+{
+    aems_error err;
+    aems_crush_design_options o;
+    aems_crush_design_options_default(&o);
+    aems_lms_options lo;
+    aems_lms_options_default(&lo);
+    lo.rtol = d->lms_options.rtol > 0 ? d->lms_options.rtol : lo.rtol;
+    lo.method = d->lms_options.method;
+    if (aems_crush_tune(c, in, &o, &lo, out, &err) != AEMS_OK) {
+        fprintf(stderr, "%s: error: %s\n", who, err.message);
+        return -1;
+    }
+    return 0;
 }

@@ -11,6 +11,8 @@
 
 #include "aems/column.h"
 #include "aems/column_report.h"
+#include "aems/crush.h"
+#include "aems/crush_report.h"
 #include "aems/design.h"
 #include "aems/lms.h"
 #include "aems/pipeline.h"
@@ -36,6 +38,9 @@ static void usage(FILE *out)
             "            --width|--height|--length k2p=0.1,...   outer b, h and length l (m)\n"
             "gauges:     --gauge-step M  |  --gauge-list M,M,...  [--gauge-round nearest|up]\n"
             "matching:   --tolerance REL           eq. 24 tolerance (default 0.01 = 1 %%)\n"
+            "springs:    --tuning paper|crush      paper: F̄s = F̄p/s, s from the case (default);\n"
+            "                                      crush: each spring is its tubes' envelope\n"
+            "                                      (docs/crush-model.md)\n"
             "output:     --json                    one JSON object instead of the table\n"
             "exit: 0 pass, 1 verdict failed (slender member, matching outside tolerance),\n"
             "      2 unusable input (bad option, a member that cannot carry its load), 3 internal\n"
@@ -171,7 +176,7 @@ static int takes_value(const char *a)
     static const char *const with_value[] = {
         "--r", "--gamma", "--v0", "--m1", "--rho", "--section", "--axis", "--thickness",
         "--shares", "--width", "--height", "--length", "--count", "--gauge-step",
-        "--gauge-list", "--gauge-round", "--tolerance",
+        "--gauge-list", "--gauge-round", "--tolerance", "--tuning",
     };
     for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
         if (!strcmp(a, with_value[k]))
@@ -210,6 +215,7 @@ static int from_design(const aems_design *d, const char *file, aems_lms_case *c,
 /* What the command line asks for, applied to the case (built in or from DESIGN). */
 typedef struct opts {
     int json;
+    int tuning; /* AEMS_TUNING_PAPER or AEMS_TUNING_CRUSH (cli.h) */
     const char *file;
 } opts;
 
@@ -298,6 +304,10 @@ static int apply_option(int argc, char **argv, int *i, aems_lms_case *c, aems_co
         (*i)++;
         return cli_parse_double(a, v, &in->tolerance);
     }
+    if (!strcmp(a, "--tuning")) {
+        (*i)++;
+        return cli_parse_tuning(a, v, &o->tuning);
+    }
     if (a[0] == '-' && a[1]) {
         fprintf(stderr, "aems design: unknown option '%s' (aems design --help)\n", a);
         return -1;
@@ -329,7 +339,7 @@ int aems_cli_design(int argc, char **argv)
 {
     aems_lms_case c;
     aems_column_input in;
-    opts o = {0, NULL};
+    opts o = {0, AEMS_TUNING_PAPER, NULL};
     const char *file = NULL;
     int size_builtin = 0;
     for (int i = 1; i < argc; i++) {
@@ -374,6 +384,16 @@ int aems_cli_design(int argc, char **argv)
             return AEMS_EXIT_INPUT;
 
     aems_error err;
+    static aems_crush_tuned tuned; /* large */
+    double v_crush[2] = {c.v0_m_per_s, c.v0_m_per_s}; /* paper tuning: V0 for both regions */
+    if (o.tuning == AEMS_TUNING_CRUSH) {
+        if (cli_crush_tune(file ? file : "aems design", &d, &c, &in, &tuned) != 0)
+            return AEMS_EXIT_INPUT;
+        c = tuned.lms;
+        in = tuned.columns;
+        v_crush[0] = tuned.v_m_per_s[0];
+        v_crush[1] = tuned.v_m_per_s[1];
+    }
     aems_lms_tuning tuning;
     if (aems_lms_tune(&c, &tuning, &err) != AEMS_OK) {
         fprintf(stderr, "aems design: LMS case: %s\n", err.message);
@@ -398,8 +418,22 @@ int aems_cli_design(int argc, char **argv)
                : rc == AEMS_EDESIGN ? AEMS_EXIT_VERDICT : AEMS_EXIT_INPUT;
     }
 
+    static aems_crush_design_check crush; /* what the tubes deliver against the springs */
+    aems_crush_design_options copt;
+    aems_crush_design_options_default(&copt);
+    if (aems_crush_check_design(&in, &r, &c, &tuning, v_crush, &copt, &crush, &err) != AEMS_OK) {
+        fprintf(stderr, "aems design: %s\n", err.message);
+        return AEMS_EXIT_INPUT;
+    }
     if (o.json) {
         cJSON *root = aems_column_to_json(&in, &r);
+        if (root && (!cJSON_AddStringToObject(root, "tuning", o.tuning ? "crush" : "paper") ||
+                     !cJSON_AddItemToObject(root, "crush", aems_crush_check_to_json(&crush)) ||
+                     (o.tuning && !cJSON_AddItemToObject(root, "crush_tuning",
+                                                         aems_crush_tuned_to_json(&tuned))))) {
+            cJSON_Delete(root);
+            root = NULL;
+        }
         cJSON *lms = root ? cJSON_AddObjectToObject(root, "lms") : NULL;
         if (!lms || !cJSON_AddNumberToObject(lms, "v0_m_per_s", c.v0_m_per_s) ||
             !cJSON_AddNumberToObject(lms, "m1_kg", c.m1_kg) ||
@@ -422,7 +456,13 @@ int aems_cli_design(int argc, char **argv)
                "F̄p,2 %.3f kN (eqs. 5-10)\n",
                c.v0_m_per_s, c.m1_kg, c.rho, c.r, c.gamma, tuning.spring[0].fp_N / 1e3,
                tuning.spring[1].fp_N / 1e3);
-        if (aems_column_print_table(stdout, &in, &r) || fflush(stdout)) {
+        if (o.tuning)
+            printf("crush tuning: %d iteration(s)%s, closing speeds V1 %.4f m/s, V2 %.4f m/s, "
+                   "s1 %.4f, s2 %.4f (springs = the tubes' envelopes)\n",
+                   tuned.iterations, tuned.converged ? "" : " (NOT settled)", tuned.v_m_per_s[0],
+                   tuned.v_m_per_s[1], c.spring[0].s, c.spring[1].s);
+        if (aems_column_print_table(stdout, &in, &r) || aems_crush_print_table(stdout, &crush) ||
+            fflush(stdout)) {
             fprintf(stderr, "aems design: cannot write the table to stdout\n");
             return AEMS_EXIT_INTERNAL;
         }

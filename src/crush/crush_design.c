@@ -1,0 +1,309 @@
+/* crush_design.c — the crush model of a column design (issue 13 items 3–4, spec
+ * crush-model.md §2, docs/crush-model.md): what a region's tubes deliver against its LMS
+ * spring, and the "crush" tuning, in which each spring is the envelope of its own tubes.
+ *
+ * Envelope energy over Lc (eq. 9 rearranged): E = (Lc/2) [q (F̄p − F̄s) + (2 − p) F̄s]. In the
+ * crush tuning F̄p,j = Σ n P̄cr(t_i) (eq. 17) and F̄s,j = Σ n Pm,dyn(t_i) (A&J), with each t_i
+ * from its share of F̄p,j (eq. 17 inverse), so E is increasing in the one unknown F̄p,j
+ * (t_i, P̄cr and Pm all grow with it, and 2 − p − q > 0): it is solved by bisection. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "aems/crush.h"
+
+void aems_crush_design_options_default(aems_crush_design_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->crush.mode = AEMS_CRUSH_AUTO;
+    o->crush.flow = AEMS_FLOW_ULTIMATE;
+    o->rate_d_per_s = AEMS_CRUSH_RATE_D_PER_S;
+    o->rate_q = AEMS_CRUSH_RATE_Q;
+    o->tolerance = 0.10;
+}
+
+/* E = (Lc/2) [q (Fp − Fs) + (2 − p) Fs] */
+static double envelope_energy_J(double lc_m, double p, double q, double fp_N, double fs_N)
+{
+    return 0.5 * lc_m * (q * (fp_N - fs_N) + (2.0 - p) * fs_N);
+}
+
+static aems_crush_member crush_member(const aems_member_input *m, const aems_material *mat,
+                                      const aems_crush_design_options *o, double t_m)
+{
+    aems_crush_member cm;
+    aems_crush_member_init(&cm);
+    cm.b_m = m->b_m;
+    cm.h_m = m->h_m;
+    cm.t_m = t_m;
+    cm.l_m = m->l_m;
+    cm.sy_Pa = mat->sy_Pa;
+    cm.su_Pa = mat->su_Pa;
+    cm.e_Pa = mat->e_Pa;
+    cm.rate_d_per_s = o->rate_d_per_s;
+    cm.rate_q = o->rate_q;
+    return cm;
+}
+
+static int member_crush(const aems_member_input *m, const aems_material *mat,
+                        const aems_crush_design_options *o, double t_m, double v,
+                        aems_crush_result *r, aems_error *err)
+{
+    aems_crush_member cm = crush_member(m, mat, o, t_m);
+    int rc = aems_crush_compute(&cm, &o->crush, v, r, err);
+    if (rc != AEMS_OK && err) {
+        char msg[AEMS_ERROR_MSG_MAX];
+        snprintf(msg, sizeof msg, "%s", err->message);
+        aems_error_set(err, rc, "member %s: crush model: %.900s", m->name, msg);
+    }
+    return rc;
+}
+
+int aems_crush_check_design(const aems_column_input *ci, const aems_column_result *cr,
+                            const aems_lms_case *c, const aems_lms_tuning *t,
+                            const double v_m_per_s[2], const aems_crush_design_options *o,
+                            aems_crush_design_check *out, aems_error *err)
+{
+    aems_crush_design_options def;
+    if (!o) {
+        aems_crush_design_options_default(&def);
+        o = &def;
+    }
+    memset(out, 0, sizeof *out);
+    out->tolerance = o->tolerance;
+    for (int j = 0; j < 2; j++) {
+        aems_crush_region_check *g = &out->region[j];
+        g->closing_speed_m_per_s = v_m_per_s[j];
+        g->fp_N = t->spring[j].fp_N;
+        g->fs_N = t->spring[j].fs_N;
+        g->e_J = t->spring[j].e_J;
+        g->lc_m = c->spring[j].lc_m;
+        g->p = c->spring[j].p;
+        g->q = c->spring[j].q;
+        g->usable_stroke_m = INFINITY;
+    }
+    for (size_t i = 0; i < cr->n_members && i < ci->n_members; i++) {
+        const aems_member_result *mr = &cr->members[i];
+        aems_crush_member_check *mc = &out->members[i];
+        int j = mr->region - 1;
+        if (j < 0 || j > 1)
+            return aems_error_set(err, AEMS_EINVAL, "member %s: region %d", mr->name,
+                                  mr->region);
+        snprintf(mc->name, sizeof mc->name, "%s", mr->name);
+        mc->region = mr->region;
+        mc->count = mr->count;
+        mc->t_m = mr->t_snapped_m;
+        mc->pcr_N = mr->pcr_snapped_N;
+        int rc = member_crush(&ci->members[i], &ci->material, o, mc->t_m, v_m_per_s[j],
+                              &mc->crush, err);
+        if (rc != AEMS_OK)
+            return rc;
+        mc->pcr_over_pm = mc->pcr_N / mc->crush.pm_dynamic_N;
+        out->any_extrapolated |= mc->crush.extrapolated;
+        aems_crush_region_check *g = &out->region[j];
+        g->sum_pcr_N += (double)mc->count * mc->pcr_N;
+        g->sum_pm_static_N += (double)mc->count * mc->crush.pm_static_N;
+        g->sum_pm_dynamic_N += (double)mc->count * mc->crush.pm_dynamic_N;
+        g->usable_stroke_m = fmin(g->usable_stroke_m, mc->crush.usable_stroke_m);
+        out->n_members++;
+    }
+    for (int j = 0; j < 2; j++) {
+        aems_crush_region_check *g = &out->region[j];
+        g->fs_deviation = g->sum_pm_dynamic_N / g->fs_N - 1.0;
+        g->implied_s = g->fp_N / g->sum_pm_dynamic_N;
+        g->e_tubes_J = envelope_energy_J(g->lc_m, g->p, g->q, g->sum_pcr_N, g->sum_pm_dynamic_N);
+        g->force_ok = fabs(g->fs_deviation) <= o->tolerance;
+        g->stroke_ok = g->lc_m <= g->usable_stroke_m;
+        if (!g->force_ok && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
+            snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
+                     "region %d: tubes' mean force sum n Pm,dyn %.2f kN %s the spring's "
+                     "F̄s,%d %.2f kN by %.1f %% (tolerance %.0f %%); implied s %.3f",
+                     j + 1, g->sum_pm_dynamic_N / 1e3, g->fs_deviation < 0 ? "misses" : "exceeds",
+                     j + 1, g->fs_N / 1e3, 100.0 * fabs(g->fs_deviation), 100.0 * o->tolerance,
+                     g->implied_s);
+        if (!g->stroke_ok && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
+            snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
+                     "region %d: Lc%d %.1f mm exceeds the tubes' usable stroke %.1f mm "
+                     "(effective crush ratio x shortest member)",
+                     j + 1, j + 1, g->lc_m * 1e3, g->usable_stroke_m * 1e3);
+    }
+    if (out->any_extrapolated && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
+        snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
+                 "crush model extrapolated: a member's C/t lies outside the tested %g..%g",
+                 AEMS_CRUSH_CT_TESTED_MIN, AEMS_CRUSH_CT_TESTED_MAX);
+    return AEMS_OK;
+}
+
+/* ---- crush tuning ---- */
+
+typedef struct region_ctx {
+    const aems_column_input *ci;
+    const aems_crush_design_options *o;
+    int region;           /* 1 or 2 */
+    double share[AEMS_COLUMN_MAX_MEMBERS];
+    double v;             /* closing speed */
+    double lc, p, q;
+} region_ctx;
+
+/* Walls, Σ n P̄cr and Σ n Pm,dyn of a region at peak force fp. */
+static int region_at(const region_ctx *x, double fp, double *t_out, double *sum_pcr,
+                     double *sum_pm, aems_error *err)
+{
+    *sum_pcr = *sum_pm = 0.0;
+    for (size_t i = 0; i < x->ci->n_members; i++) {
+        const aems_member_input *m = &x->ci->members[i];
+        if (m->region != x->region)
+            continue;
+        double t;
+        int rc = aems_column_inverse(m, x->ci->section, &x->ci->material,
+                                     x->share[i] * fp / (double)m->count, &t, NULL, err);
+        if (rc != AEMS_OK)
+            return rc;
+        aems_column_props props;
+        if ((rc = aems_column_forward(m, x->ci->section, &x->ci->material, t, &props, err)))
+            return rc;
+        aems_crush_result cr;
+        if ((rc = member_crush(m, &x->ci->material, x->o, t, x->v, &cr, err)))
+            return rc;
+        if (t_out)
+            t_out[i] = t;
+        *sum_pcr += (double)m->count * props.pcr_N;
+        *sum_pm += (double)m->count * cr.pm_dynamic_N;
+    }
+    return AEMS_OK;
+}
+
+static int region_energy(const region_ctx *x, double fp, double *e, aems_error *err)
+{
+    double sp, sm;
+    int rc = region_at(x, fp, NULL, &sp, &sm, err);
+    *e = envelope_energy_J(x->lc, x->p, x->q, sp, sm);
+    return rc;
+}
+
+/* Solve E(F̄p) = E_j by bisection on (0, F̄p,max). */
+static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_error *err)
+{
+    const aems_column_input *ci = x->ci;
+    size_t n = 0;
+    double fp_max = INFINITY;
+    for (size_t i = 0; i < ci->n_members; i++)
+        n += ci->members[i].region == x->region;
+    if (!n)
+        return aems_error_set(err, AEMS_EINVAL, "region %d has no member", x->region);
+    for (size_t i = 0; i < ci->n_members; i++) {
+        const aems_member_input *m = &ci->members[i];
+        if (m->region != x->region)
+            continue;
+        x->share[i] = m->share > 0.0 ? m->share : 1.0 / (double)n;
+        double pmax = aems_column_max_load(m, ci->section, &ci->material, NULL);
+        if (!(pmax > 0))
+            return aems_error_set(err, AEMS_EDESIGN, "member %s: carries no load (slender)",
+                                  m->name);
+        fp_max = fmin(fp_max, pmax * (double)m->count / x->share[i]);
+    }
+    double hi = fp_max * (1.0 - 1e-9), lo = 0.0, e_hi;
+    int rc = region_energy(x, hi, &e_hi, err);
+    if (rc != AEMS_OK)
+        return rc;
+    if (e_hi < e_target)
+        return aems_error_set(err, AEMS_EDESIGN,
+                              "crush tuning: region %d's tubes absorb at most %.1f J over Lc%d "
+                              "%g m at the thickest wall, below E%d = %.1f J",
+                              x->region, e_hi, x->region, x->lc, x->region, e_target);
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; it++) {
+        double mid = 0.5 * (lo + hi), e;
+        if ((rc = region_energy(x, mid, &e, err)))
+            return rc;
+        if (e < e_target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *fp_out = 0.5 * (lo + hi);
+    return AEMS_OK;
+}
+
+int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
+                            const aems_crush_design_options *o, const double v_m_per_s[2],
+                            aems_crush_tuned *out, aems_error *err)
+{
+    aems_crush_design_options def;
+    if (!o) {
+        aems_crush_design_options_default(&def);
+        o = &def;
+    }
+    aems_lms_tuning base;
+    int rc = aems_lms_tune(c, &base, err); /* E_j does not depend on s_j */
+    if (rc != AEMS_OK)
+        return rc;
+    out->lms = *c;
+    out->columns = *ci;
+    for (size_t i = 0; i < ci->n_members; i++)
+        out->columns.members[i].t_given_m = 0.0;
+    for (int j = 0; j < 2; j++) {
+        region_ctx x = {.ci = &out->columns, .o = o, .region = j + 1, .v = v_m_per_s[j],
+                        .lc = c->spring[j].lc_m, .p = c->spring[j].p, .q = c->spring[j].q};
+        double fp = 0.0, sp, sm, e_j = base.spring[j].e_J;
+        if ((rc = solve_region(&x, e_j, &fp, err)) ||
+            (rc = region_at(&x, fp, out->t_m, &sp, &sm, err)))
+            return rc;
+        if (!(sp > sm))
+            return aems_error_set(err, AEMS_EDESIGN,
+                                  "crush tuning: region %d: the tubes' mean force %.2f kN is not "
+                                  "below their peak %.2f kN (s <= 1)", j + 1, sm / 1e3, sp / 1e3);
+        out->lms.spring[j].s = sp / sm;
+        out->columns.fp_N[j] = sp;
+        out->v_m_per_s[j] = v_m_per_s[j];
+        out->energy_residual_rel[j] =
+            fabs(envelope_energy_J(x.lc, x.p, x.q, sp, sm) - e_j) / e_j;
+    }
+    return aems_lms_tune(&out->lms, &out->tuning, err);
+}
+
+/* Closing speed of spring j when it starts to crush: the first sample at which it has left
+ * Z1 (k2: v2 against the barrier; k1: v1 − v2). Keeps *v when the spring never yields. */
+static void closing_speeds(const aems_lms_result *r, double v[2])
+{
+    for (int j = 0; j < 2; j++)
+        for (size_t i = 0; i < r->n_history; i++) {
+            const aems_lms_sample *s = &r->history[i];
+            if (s->mode[j] == AEMS_MODE_Z2 || s->mode[j] == AEMS_MODE_Z3) {
+                v[j] = j == 1 ? s->v2_m_per_s : s->v1_m_per_s - s->v2_m_per_s;
+                break;
+            }
+        }
+}
+
+int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
+                    const aems_crush_design_options *o, const aems_lms_options *lo,
+                    aems_crush_tuned *out, aems_error *err)
+{
+    double v[2] = {c->v0_m_per_s, c->v0_m_per_s};
+    aems_lms_options opt = *lo;
+    opt.record_history = 1;
+    opt.output_dt_s = 0.0; /* events and end points: the yield is an event */
+    opt.a1_dt_s = 0.0;
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    int rc = AEMS_OK;
+    out->converged = 0;
+    for (int it = 1; it <= AEMS_CRUSH_TUNE_MAX_ITERATIONS; it++) {
+        if ((rc = aems_crush_tune_springs(c, ci, o, v, out, err)))
+            break;
+        out->iterations = it;
+        if ((rc = aems_lms_simulate(&out->lms, &opt, &r, err)))
+            break;
+        double vn[2] = {v[0], v[1]};
+        closing_speeds(&r, vn);
+        double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
+        v[0] = vn[0];
+        v[1] = vn[1];
+        if (dv <= 1e-6) {
+            out->converged = 1;
+            break;
+        }
+    }
+    aems_lms_result_free(&r);
+    return rc;
+}
