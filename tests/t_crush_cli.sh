@@ -93,4 +93,59 @@ bad "--su is required" --b 0.09 --h 0.15 --t 1e-3
 bad "unknown option '--width'" $ok --width 3
 bad "--v needs a value" $ok --v
 bad "unexpected argument 'extra'" $ok extra
+# 6. aems design: the crush table and JSON of the paper tuning (spec §1 region sums), and the
+# crush tuning (energy identity, iterations, springs = the tubes' envelopes).
+"$AEMS" design --json >"$tmp/dp.json" || fail "design --json exit $?"
+"$AEMS" design --tuning paper --json >"$tmp/dp2.json" || fail "design --tuning paper exit $?"
+cmp -s "$tmp/dp.json" "$tmp/dp2.json" || fail "--tuning paper differs from the default"
+"$AEMS" design --tuning crush --json >"$tmp/dc.json" 2>"$tmp/dc.err"
+rc=$?; [ "$rc" -eq 0 ] || [ "$rc" -eq 1 ] || fail "design --tuning crush exit $rc"
+"$PY" - "$tmp/dp.json" "$tmp/dc.json" <<'EOF2' || fail "design crush JSON"
+import json, sys
+p = json.load(open(sys.argv[1])); c = json.load(open(sys.argv[2]))
+assert p["tuning"] == "paper" and c["tuning"] == "crush"
+k = p["crush"]
+pm = [m["pm_static_N"] for m in k["members"]]
+assert [round(x / 1e3, 2) for x in pm] == [37.97, 26.18, 19.32, 19.32], pm
+r1, r2 = k["regions"]
+assert round(r1["sum_pm_dynamic_N"] / 1e3, 1) == 79.8 and round(r2["sum_pm_dynamic_N"] / 1e3, 1) == 48.1
+assert round(r1["fs_N"] / 1e3, 1) == 66.9 and round(r2["fs_N"] / 1e3, 1) == 49.7
+assert r1["force_ok"] is False and r2["force_ok"] is True
+assert r1["stroke_ok"] is False and abs(r1["usable_stroke_m"] - 0.2555) < 1e-12
+assert any("region 1: tubes' mean force" in w for w in k["warnings"]), k["warnings"]
+for m in k["members"]:
+    for key in ["mode", "pm_static_N", "pm_dynamic_N", "fold_half_wavelength_m", "pcr_over_pm"]:
+        assert key in m, key
+ct = c["crush_tuning"]
+assert ct["converged"] is True and 2 <= ct["iterations"] < 30, ct
+assert max(ct["energy_residual_rel"]) <= 1e-9
+for j, r in enumerate(c["crush"]["regions"]):
+    # exact walls: the spring is the envelope of the sized tubes
+    s = ct["s"][j]
+    assert abs(r["fp_N"] / r["fs_N"] - s) < 1e-9 * s
+    assert abs(r["closing_speed_m_per_s"] - ct["closing_speeds_m_per_s"][j]) == 0
+EOF2
+"$AEMS" design --tuning crush >"$tmp/dc.txt" 2>"$tmp/dc.err"
+grep -q "crush tuning: [0-9]* iteration(s), closing speeds" "$tmp/dc.txt" || fail "design table: no tuning line"
+grep -q "^region 1 (V " "$tmp/dc.txt" || fail "design table: no region line"
+
+# 7. aems lms --tuning crush: the tuned springs are used; paper is the default, unchanged.
+"$AEMS" lms --json >"$tmp/lp.json" || fail "lms exit $?"
+"$AEMS" lms --tuning crush --json >"$tmp/lc.json" || fail "lms --tuning crush exit $?"
+"$PY" - "$tmp/lp.json" "$tmp/lc.json" "$tmp/dc.json" <<'EOF2' || fail "lms crush JSON"
+import json, sys
+p = json.load(open(sys.argv[1])); c = json.load(open(sys.argv[2])); d = json.load(open(sys.argv[3]))
+assert p["spring_tuning"] == "paper" and c["spring_tuning"] == "crush"
+assert p["case"]["k1"]["s"] == 3 and p["case"]["k2"]["s"] == 3
+assert c["case"]["k1"]["s"] == c["crush_tuning"]["s"][0] == d["crush_tuning"]["s"][0]
+assert c["tuning"]["fp1_N"] == d["targets"]["fp1_N"]
+for j in (1, 2):
+    e = c["tuning"]["e%d_J" % j]; fs = c["tuning"]["fs%d_N" % j]; fp = c["tuning"]["fp%d_N" % j]
+    k = c["case"]["k%d" % j]
+    assert abs(0.5 * k["lc_m"] * (k["q"] * (fp - fs) + (2 - k["p"]) * fs) / e - 1) < 1e-9
+EOF2
+"$AEMS" lms --tuning bogus >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "lms --tuning bogus exit"
+grep -q -- "--tuning: 'bogus' is not a tuning" "$tmp/err" || fail "lms --tuning bogus message"
+"$AEMS" design --tuning bogus >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "design --tuning bogus exit"
+[ ! -s "$tmp/out" ] || fail "design --tuning bogus: stdout not empty"
 exit 0

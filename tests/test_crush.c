@@ -10,7 +10,9 @@
 
 #include <cmocka.h>
 
+#include "aems/column.h"
 #include "aems/crush.h"
+#include "aems/lms.h"
 
 static void assert_abs(double got, double want, double tol)
 {
@@ -284,12 +286,143 @@ static void test_bad_input(void **state)
     assert_true(r.pm_static_N == 0.0);
 }
 
+
+/* The paper's Table 4/5 case under the paper tuning: the region sums of the spec against
+ * F̄s = F̄p/3, and the warnings (region 1 exceeds its F̄s by 19 %; both Lc exceed 0.73 l). */
+static void test_design_check_table5(void **state)
+{
+    (void)state;
+    aems_lms_case c;
+    aems_lms_case_validation(&c);
+    aems_lms_tuning t;
+    assert_int_equal(aems_lms_tune(&c, &t, NULL), AEMS_OK);
+    static aems_column_input ci;
+    static aems_column_result cr;
+    aems_column_input_table5(&ci);
+    ci.fp_N[0] = t.spring[0].fp_N;
+    ci.fp_N[1] = t.spring[1].fp_N;
+    assert_int_equal(aems_column_design(&ci, &cr, NULL), AEMS_OK);
+    static aems_crush_design_check k;
+    const double v[2] = {10.0, 10.0};
+    aems_error err;
+    assert_int_equal(aems_crush_check_design(&ci, &cr, &c, &t, v, NULL, &k, &err), AEMS_OK);
+    assert_int_equal(k.n_members, 4);
+    assert_abs(k.members[0].crush.pm_static_N / 1e3, 37.97, 0.005);
+    assert_abs(k.members[1].crush.pm_static_N / 1e3, 26.18, 0.005);
+    assert_abs(k.members[2].crush.pm_static_N / 1e3, 19.32, 0.005);
+    assert_abs(k.region[0].sum_pm_dynamic_N / 1e3, 79.8, 0.05);
+    assert_abs(k.region[1].sum_pm_dynamic_N / 1e3, 48.1, 0.05);
+    assert_abs(k.region[0].fs_N / 1e3, 66.9, 0.05);
+    assert_abs(k.region[1].fs_N / 1e3, 49.7, 0.05);
+    assert_false(k.region[0].force_ok); /* +19 % */
+    assert_true(k.region[1].force_ok);  /* -3 % */
+    assert_rel(k.region[0].implied_s, k.region[0].fp_N / k.region[0].sum_pm_dynamic_N, 1e-15);
+    assert_rel(k.region[0].usable_stroke_m, 0.73 * 0.35, 1e-15);
+    assert_false(k.region[0].stroke_ok);
+    assert_false(k.region[1].stroke_ok);
+    assert_rel(k.members[0].pcr_over_pm, k.members[0].pcr_N / k.members[0].crush.pm_dynamic_N,
+               1e-15);
+    assert_true(k.any_extrapolated);
+    assert_int_equal(k.n_warnings, 4);
+    assert_contains(k.warnings[0], "region 1: tubes' mean force");
+    assert_contains(k.warnings[1], "region 1: Lc1 350.0 mm exceeds the tubes' usable stroke 255.5");
+    /* the tubes' envelope energy, eq. 9 rearranged with their own forces */
+    const aems_crush_region_check *g = &k.region[1];
+    assert_rel(g->e_tubes_J,
+               0.5 * g->lc_m * (g->q * (g->sum_pcr_N - g->sum_pm_dynamic_N) +
+                                (2 - g->p) * g->sum_pm_dynamic_N), 1e-15);
+}
+
+/* The crush tuning of the validation case: every region's envelope, with F̄p,j = Σ n P̄cr and
+ * F̄s,j = Σ n Pm,dyn of its own tubes, absorbs E_j (the identity to 1e-9), the LMS tuning of
+ * the tuned case has exactly these forces, and the closing speeds settle. */
+static void test_crush_tuning_identity(void **state)
+{
+    (void)state;
+    aems_lms_case c;
+    aems_lms_case_validation(&c);
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    aems_lms_options lo;
+    aems_lms_options_default(&lo);
+    static aems_crush_tuned tu;
+    aems_error err;
+    if (aems_crush_tune(&c, &ci, NULL, &lo, &tu, &err) != AEMS_OK)
+        fail_msg("%s", err.message);
+    assert_true(tu.converged);
+    assert_true(tu.iterations >= 2 && tu.iterations < AEMS_CRUSH_TUNE_MAX_ITERATIONS);
+    aems_lms_tuning base;
+    assert_int_equal(aems_lms_tune(&c, &base, NULL), AEMS_OK);
+    for (int j = 0; j < 2; j++) {
+        const aems_spring_tuning *s = &tu.tuning.spring[j];
+        const aems_spring_params *p = &tu.lms.spring[j];
+        double e = 0.5 * p->lc_m * (p->q * (s->fp_N - s->fs_N) + (2 - p->p) * s->fs_N);
+        assert_rel(e, base.spring[j].e_J, 1e-9);
+        assert_true(tu.energy_residual_rel[j] <= 1e-9);
+        /* the spring is the tubes' envelope: Σ n P̄cr and Σ n Pm,dyn at the solved walls */
+        double sp = 0, sm = 0;
+        for (size_t i = 0; i < tu.columns.n_members; i++) {
+            const aems_member_input *m = &tu.columns.members[i];
+            if (m->region != j + 1)
+                continue;
+            aems_column_props props;
+            assert_int_equal(aems_column_forward(m, tu.columns.section, &tu.columns.material,
+                                                 tu.t_m[i], &props, NULL), AEMS_OK);
+            aems_crush_member cm;
+            aems_crush_member_init(&cm);
+            cm.b_m = m->b_m;
+            cm.h_m = m->h_m;
+            cm.t_m = tu.t_m[i];
+            cm.l_m = m->l_m;
+            cm.sy_Pa = tu.columns.material.sy_Pa;
+            cm.su_Pa = tu.columns.material.su_Pa;
+            aems_crush_result r;
+            assert_int_equal(aems_crush_compute(&cm, NULL, tu.v_m_per_s[j], &r, NULL), AEMS_OK);
+            sp += (double)m->count * props.pcr_N;
+            sm += (double)m->count * r.pm_dynamic_N;
+        }
+        assert_rel(s->fp_N, sp, 1e-9);
+        assert_rel(s->fs_N, sm, 1e-9);
+        assert_rel(tu.lms.spring[j].s, sp / sm, 1e-12);
+        assert_rel(tu.columns.fp_N[j], sp, 1e-15);
+    }
+    /* k2 yields before it crushes, k1 later at a lower closing speed */
+    assert_true(tu.v_m_per_s[1] < 10.0 && tu.v_m_per_s[1] > 8.0);
+    assert_true(tu.v_m_per_s[0] < tu.v_m_per_s[1]);
+    /* the settled speeds reproduce themselves: one more solve at them changes nothing */
+    static aems_crush_tuned again;
+    assert_int_equal(aems_crush_tune_springs(&c, &ci, NULL, tu.v_m_per_s, &again, NULL), AEMS_OK);
+    assert_rel(again.lms.spring[0].s, tu.lms.spring[0].s, 1e-15);
+    assert_rel(again.lms.spring[1].s, tu.lms.spring[1].s, 1e-15);
+}
+
+/* A region whose tubes cannot absorb E_j at any wall is a design error naming the region. */
+static void test_crush_tuning_impossible(void **state)
+{
+    (void)state;
+    aems_lms_case c;
+    aems_lms_case_validation(&c);
+    c.v0_m_per_s = 60.0; /* 36x the energy */
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    for (size_t i = 0; i < ci.n_members; i++)
+        ci.members[i].b_m = ci.members[i].h_m = 0.03;
+    static aems_crush_tuned tu;
+    const double v[2] = {60.0, 60.0};
+    aems_error err;
+    assert_int_equal(aems_crush_tune_springs(&c, &ci, NULL, v, &tu, &err), AEMS_EDESIGN);
+    assert_contains(err.message, "crush tuning: region 1's tubes absorb at most");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_check_values),   cmocka_unit_test(test_table5_members),
         cmocka_unit_test(test_mode_rule_ends), cmocka_unit_test(test_static_speed),
         cmocka_unit_test(test_flow_stress),    cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_design_check_table5),
+        cmocka_unit_test(test_crush_tuning_identity),
+        cmocka_unit_test(test_crush_tuning_impossible),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -9,6 +9,9 @@
 #include "aems/io.h"
 #include "aems/lms.h"
 #include "aems/design.h"
+#include "aems/crush.h"
+#include "aems/crush_report.h"
+#include "aems/pipeline.h"
 #include "cli.h"
 
 static void usage(FILE *out)
@@ -16,7 +19,7 @@ static void usage(FILE *out)
     fprintf(out,
             "usage: aems lms [--r R] [--gamma G] [--v0 V] [--rho RHO] [--m1 M] [--lc1 L]\n"
             "                [--lc2 L] [--e E] [--t-end T] [--rtol TOL] [--method M]\n"
-            "                [--dt DT] [--json] [--csv FILE]\n"
+            "                [--dt DT] [--tuning paper|crush] [--json] [--csv FILE]\n"
             "Simulate one LMS crash case (2DOF model, CVODE). Defaults: the paper's validation\n"
             "case (Table 4: V0 10 m/s, m1 820 kg, rho 0.25, Lc 0.35/0.75 m, gamma 1.2, r 1.6)\n"
             "with e = 0.5 and t_end = 0.2 s.\n"
@@ -33,6 +36,8 @@ static void usage(FILE *out)
             "  --method M   adams (CVODE Adams, default), bdf (CVODE BDF) or taylor (aems's\n"
             "               exact-flow Taylor series, no CVODE; rtol sets its truncation)\n"
             "  --dt DT      CSV output interval (s, default 1e-4; events are always rows)\n"
+            "  --tuning T   paper (F̄s = F̄p/s, default) or crush: each spring the envelope of\n"
+            "               the design's tubes (built-in: Table 5 geometry), docs/crush-model.md\n"
             "  --json       print one JSON object instead of the summary\n"
             "  --csv FILE   write the time history (t, x, v, a, F, energies, modes) as CSV\n");
 }
@@ -229,13 +234,16 @@ int aems_cli_lms(int argc, char **argv)
     aems_lms_options opt;
     aems_lms_case_validation(&c);
     aems_lms_options_default(&opt);
-    int json = 0;
+    int json = 0, tuning = AEMS_TUNING_PAPER;
     const char *csv = NULL;
+    static aems_design d;
+    static aems_crush_tuned tuned;
     /* DESIGN (issue 4): the design file's case and options first, the options on top */
     static const char *const lms_flags[] = {"--json", "--help", "-h", NULL};
     const char *design_file = cli_find_design_arg(argc, argv, lms_flags);
+    if (!design_file)
+        aems_design_default(&d);
     if (design_file) {
-        static aems_design d;
         if (cli_load_design(design_file, &d) != 0)
             return AEMS_EXIT_INPUT;
         c = d.lms;
@@ -260,6 +268,11 @@ int aems_cli_lms(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
             }
             csv = v;
+            i++;
+            continue;
+        } else if (!strcmp(a, "--tuning")) {
+            if (cli_parse_tuning(a, v, &tuning) != 0)
+                return AEMS_EXIT_INPUT;
             i++;
             continue;
         } else if (!strcmp(a, "--method")) {
@@ -289,6 +302,17 @@ int aems_cli_lms(int argc, char **argv)
     }
     aems_error err;
     aems_lms_tuning tun;
+    if (tuning == AEMS_TUNING_CRUSH) {
+        static aems_column_input ci;
+        if (aems_lms_case_check(&c, &err) != AEMS_OK) {
+            fprintf(stderr, "aems lms: %s\n", err.message);
+            return AEMS_EXIT_INPUT;
+        }
+        aems_pipeline_column_input(&d, NULL, &ci);
+        if (cli_crush_tune("aems lms", &d, &c, &ci, &tuned) != 0)
+            return AEMS_EXIT_INPUT;
+        c = tuned.lms;
+    }
     if (aems_lms_tune(&c, &tun, &err) != AEMS_OK) {
         fprintf(stderr, "aems lms: %s\n", err.message);
         return AEMS_EXIT_INPUT;
@@ -314,11 +338,20 @@ int aems_cli_lms(int argc, char **argv)
     }
     if (exit_code == AEMS_EXIT_OK) {
         if (json) {
-            if (cli_print_json(result_json(&c, &opt, &r)) != 0) {
+            cJSON *root = result_json(&c, &opt, &r);
+            cJSON_AddStringToObject(root, "spring_tuning", tuning ? "crush" : "paper");
+            if (tuning)
+                cJSON_AddItemToObject(root, "crush_tuning", aems_crush_tuned_to_json(&tuned));
+            if (cli_print_json(root) != 0) {
                 fprintf(stderr, "aems lms: cannot print the JSON result\n");
                 exit_code = AEMS_EXIT_INTERNAL;
             }
         } else {
+            if (tuning)
+                printf("crush tuning: %d iteration(s)%s, closing speeds V1 %.4f m/s, V2 %.4f m/s, "
+                       "s1 %.4f, s2 %.4f (springs = the tubes' envelopes)\n", tuned.iterations,
+                       tuned.converged ? "" : " (NOT settled)", tuned.v_m_per_s[0],
+                       tuned.v_m_per_s[1], c.spring[0].s, c.spring[1].s);
             print_summary(&c, &r);
         }
     }
