@@ -26,6 +26,9 @@ struct cJSON *aems_crush_check_to_json(const aems_crush_design_check *c);
  * "s"[2], "energy_residual_rel"[2], "t_m"{name: t}}. */
 struct cJSON *aems_crush_tuned_to_json(const aems_crush_tuned *t);
 
+/* One line: iterations, settled or not, closing speeds, s1, s2. 0 or −1. */
+int aems_crush_print_tuned(FILE *out, const aems_crush_tuned *t);
+
 /* Member table (mm, kN) and region lines (kN, mm, kJ), then the warnings. 0 or −1. */
 int aems_crush_print_table(FILE *out, const aems_crush_design_check *c);
 

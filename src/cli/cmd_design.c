@@ -457,10 +457,7 @@ int aems_cli_design(int argc, char **argv)
                c.v0_m_per_s, c.m1_kg, c.rho, c.r, c.gamma, tuning.spring[0].fp_N / 1e3,
                tuning.spring[1].fp_N / 1e3);
         if (o.tuning)
-            printf("crush tuning: %d iteration(s)%s, closing speeds V1 %.4f m/s, V2 %.4f m/s, "
-                   "s1 %.4f, s2 %.4f (springs = the tubes' envelopes)\n",
-                   tuned.iterations, tuned.converged ? "" : " (NOT settled)", tuned.v_m_per_s[0],
-                   tuned.v_m_per_s[1], c.spring[0].s, c.spring[1].s);
+            aems_crush_print_tuned(stdout, &tuned);
         if (aems_column_print_table(stdout, &in, &r) || aems_crush_print_table(stdout, &crush) ||
             fflush(stdout)) {
             fprintf(stderr, "aems design: cannot write the table to stdout\n");

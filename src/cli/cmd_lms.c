@@ -348,10 +348,7 @@ int aems_cli_lms(int argc, char **argv)
             }
         } else {
             if (tuning)
-                printf("crush tuning: %d iteration(s)%s, closing speeds V1 %.4f m/s, V2 %.4f m/s, "
-                       "s1 %.4f, s2 %.4f (springs = the tubes' envelopes)\n", tuned.iterations,
-                       tuned.converged ? "" : " (NOT settled)", tuned.v_m_per_s[0],
-                       tuned.v_m_per_s[1], c.spring[0].s, c.spring[1].s);
+                aems_crush_print_tuned(stdout, &tuned);
             print_summary(&c, &r);
         }
     }

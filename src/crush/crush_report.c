@@ -127,3 +127,11 @@ int aems_crush_print_table(FILE *out, const aems_crush_design_check *c)
         bad |= fprintf(out, "warning: %s\n", c->warnings[k]) < 0;
     return bad ? -1 : 0;
 }
+
+int aems_crush_print_tuned(FILE *out, const aems_crush_tuned *t)
+{
+    return fprintf(out, "crush tuning: %d iteration(s)%s, closing speeds V1 %.4f m/s, V2 %.4f m/s, "
+                        "s1 %.4f, s2 %.4f (springs = the tubes' envelopes)\n",
+                   t->iterations, t->converged ? "" : " (NOT settled)", t->v_m_per_s[0],
+                   t->v_m_per_s[1], t->lms.spring[0].s, t->lms.spring[1].s) < 0 ? -1 : 0;
+}
