@@ -1,0 +1,112 @@
+/* doe_util.c — small helpers of the DOE stage: reading the design document, bounded JSON
+ * files in and atomic JSON files out. */
+#include "doe_internal.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <libxml/parser.h>
+
+#include "aems/io.h"
+
+xmlDocPtr doe_read_doc(const char *path, aems_error *err)
+{
+    xmlDocPtr doc = xmlReadFile(path, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
+                                                XML_PARSE_NOWARNING);
+    if (!doc)
+        aems_error_set(err, AEMS_EPARSE, "%s: error: cannot parse the design file again",
+                       path);
+    return doc;
+}
+
+xmlNodePtr doe_child(xmlNodePtr n, const char *name)
+{
+    for (xmlNodePtr c = n ? n->children : NULL; c; c = c->next)
+        if (c->type == XML_ELEMENT_NODE && !xmlStrcmp(c->name, (const xmlChar *)name))
+            return c;
+    return NULL;
+}
+
+void doe_point_folder(long id, char *buf, size_t size)
+{
+    snprintf(buf, size, "points/%04ld", id);
+}
+
+cJSON *doe_read_json(const char *path, aems_error *err)
+{
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return aems_error_set(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO,
+                              "%s: error: cannot open: %s", path, strerror(errno)),
+               NULL;
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size > (off_t)DOE_JSON_MAX) {
+        close(fd);
+        return aems_error_set(err, AEMS_EIO, "%s: error: not a regular file of at most %u "
+                              "bytes", path, DOE_JSON_MAX),
+               NULL;
+    }
+    size_t len = (size_t)st.st_size;
+    char *buf = malloc(len + 1);
+    size_t got = 0;
+    while (buf && got < len) {
+        ssize_t k = read(fd, buf + got, len - got);
+        if (k <= 0)
+            break;
+        got += (size_t)k;
+    }
+    close(fd);
+    if (!buf || got != len) {
+        free(buf);
+        return aems_error_set(err, AEMS_EIO, "%s: error: read failed", path), NULL;
+    }
+    buf[len] = 0;
+    cJSON *root = cJSON_ParseWithLength(buf, len);
+    free(buf);
+    if (!root)
+        aems_error_set(err, AEMS_EPARSE, "%s: error: not valid JSON", path);
+    return root;
+}
+
+int doe_write_json(const char *path, const cJSON *root, aems_error *err)
+{
+    char *text = cJSON_Print(root);
+    if (!text)
+        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory printing JSON", path);
+    size_t n = strlen(text);
+    char *line = realloc(text, n + 2);
+    if (!line) {
+        free(text);
+        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory printing JSON", path);
+    }
+    line[n] = '\n';
+    line[n + 1] = 0;
+    int rc = aems_atomic_write(path, line, n + 1, err);
+    free(line);
+    return rc;
+}
+
+cJSON *doe_json_number(double v)
+{
+    return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
+}
+
+double doe_json_get(const cJSON *obj, const char *key)
+{
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(obj, key);
+    return cJSON_IsNumber(v) ? v->valuedouble : NAN;
+}
+
+int doe_path_is_plain(const char *path)
+{
+    for (const char *p = path; *p; p++)
+        if (strchr("\"'$`\\%\n\r", *p) || (unsigned char)*p < 0x20)
+            return 0;
+    return 1;
+}

@@ -1,0 +1,69 @@
+#!/bin/sh
+# t_doe_cli.sh — `aems doe` without Slurm (issue 15): a Latin hypercube study generated and
+# run with `aems doe run --jobs 2` (solver none: LMS and columns only, seconds), its manifest
+# and point design files, collect's table, resubmit's array list, and the FILE:LINE errors of
+# bad <doe> factors (exit 2, no study folder written).
+set -u
+AEMS=${AEMS:-build/aems}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "t_doe_cli: FAIL: $*"; exit 1; }
+
+# the study: a Latin hypercube of 5 points over k1p's wall and rho, no solver
+sed -e 's|<doe method="full-factorial" max-parallel="2">|<doe method="latin-hypercube" points="5" seed="7">|' \
+    -e 's|<factor quantity="thickness-scale" levels="0.9 1.0 1.1"/>|<factor quantity="thickness" member="k1p" unit="mm" from="1.3" to="1.7"/>|' \
+    -e 's|<factor quantity="v0" unit="km/h" levels="36 40"/>|<factor quantity="rho" from="0.2" to="0.3"/>|' \
+    -e 's|<solver>calculix</solver>|<solver>none</solver>|' examples/doe-validation.xml > "$tmp/lhs.xml"
+"$AEMS" doe "$tmp/lhs.xml" -o "$tmp/s" --quiet > "$tmp/gen.txt" || fail "generate: $(cat "$tmp/gen.txt")"
+grep -q "5 points (Latin hypercube, 2 factors)" "$tmp/gen.txt" || fail "generate said: $(cat "$tmp/gen.txt")"
+[ "$(tail -n +2 "$tmp/s/doe.csv" | wc -l)" -eq 5 ] || fail "doe.csv rows"
+head -n 1 "$tmp/s/doe.csv" | grep -q '^id,folder,state,t_k1p_mm,rho,x1_max_m' || fail "doe.csv header: $(head -n 1 "$tmp/s/doe.csv")"
+# each point's design file holds its values (k1p's t in mm, rho) and no <doe>
+python3 - "$tmp/s" <<'PY' || fail "point design files"
+import csv, sys, xml.etree.ElementTree as ET
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/doe.csv")))
+strata = set()
+for r in rows:
+    root = ET.parse(f"{d}/{r['folder']}/design.xml").getroot()
+    assert root.find("doe") is None
+    t = [m.find("t") for m in root.find("columns").findall("member") if m.get("name") == "k1p"][0]
+    assert t.get("unit") == "mm" and abs(float(t.text) / float(r["t_k1p_mm"]) - 1) < 1e-9, (t.text, r)
+    assert abs(float(root.find("vehicle/rho").text) / float(r["rho"]) - 1) < 1e-9
+    strata.add(int((float(r["rho"]) - 0.2) / 0.1 * 5))
+assert strata == {0, 1, 2, 3, 4}, strata
+PY
+# the same seed gives the same study
+"$AEMS" doe "$tmp/lhs.xml" -o "$tmp/s2" --quiet >/dev/null || fail "generate again"
+cmp -s "$tmp/s/doe.csv" "$tmp/s2/doe.csv" || fail "same seed, another doe.csv"
+
+"$AEMS" doe resubmit "$tmp/s" --dry-run > "$tmp/dry.txt" || fail "resubmit --dry-run"
+grep -q -- "--array=0-4 " "$tmp/dry.txt" || fail "resubmit before any run: $(cat "$tmp/dry.txt")"
+"$AEMS" doe collect "$tmp/s" > "$tmp/c0.txt"; [ $? -eq 1 ] || fail "collect before the run exits 0"
+grep -q "5 points: 0 ok, 0 failed, 5 not run" "$tmp/c0.txt" || fail "collect: $(tail -n 1 "$tmp/c0.txt")"
+"$AEMS" doe run "$tmp/s" --jobs 2 2> "$tmp/run.txt" || fail "doe run: $(cat "$tmp/run.txt")"
+grep -q "(5/5 done, 0 failed)" "$tmp/run.txt" || fail "progress: $(cat "$tmp/run.txt")"
+"$AEMS" doe collect "$tmp/s" > "$tmp/c1.txt" || fail "collect: $(cat "$tmp/c1.txt")"
+grep -q "5 points: 5 ok, 0 failed, 0 not run, 0 invalid" "$tmp/c1.txt" || fail "collect: $(tail -n 1 "$tmp/c1.txt")"
+"$AEMS" doe resubmit "$tmp/s" --dry-run | grep -q "nothing to submit" || fail "resubmit after all ok"
+
+# bad factors: FILE:LINE at the <factor>, exit 2, nothing written
+bad() { # NAME SED-EXPR EXPECTED-SUBSTRING
+  sed -e "$2" examples/doe-validation.xml > "$tmp/$1.xml"
+  "$AEMS" doe "$tmp/$1.xml" -o "$tmp/out-$1" --quiet 2> "$tmp/$1.err"; rc=$?
+  [ $rc -eq 2 ] || fail "$1: exit $rc"
+  grep -qF -- "$3" "$tmp/$1.err" || fail "$1: said: $(cat "$tmp/$1.err")"
+  [ ! -e "$tmp/out-$1" ] || fail "$1: wrote $tmp/out-$1"
+}
+line=$(grep -n 'quantity="thickness-scale"' examples/doe-validation.xml | cut -d: -f1)
+bad member 's|quantity="thickness-scale"|quantity="thickness" member="k9"|' \
+  "$tmp/member.xml:$line: error: element 'factor', attribute 'member': 'k9' is not a <member> of the design"
+bad unit 's|quantity="v0" unit="km/h"|quantity="v0" unit="mm"|' "attribute 'unit': 'mm' is not a unit of v0"
+bad range 's|levels="36 40"|from="40" to="36"|' "from and to must be numbers with from < to"
+bad twice 's|quantity="v0" unit="km/h"|quantity="thickness-scale"|' "thickness-scale is varied twice"
+bad quantity 's|quantity="v0"|quantity="mass"|' "error:"
+bad lhs 's|method="full-factorial"|method="latin-hypercube"|' "a Latin hypercube needs points="
+sed -e '/<doe/,/<\/doe>/d' examples/doe-validation.xml > "$tmp/nodoe.xml"
+"$AEMS" doe "$tmp/nodoe.xml" -o "$tmp/out-nodoe" 2> "$tmp/nodoe.err"; [ $? -eq 2 ] || fail "no <doe>: exit"
+grep -q "no <doe> element" "$tmp/nodoe.err" || fail "no <doe>: $(cat "$tmp/nodoe.err")"
+echo "t_doe_cli: ok"
