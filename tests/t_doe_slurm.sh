@@ -38,13 +38,16 @@ wait_job() {
 out=$(sbatch "$study/submit.sbatch") || fail "sbatch: $out"
 job=${out##* }
 echo "t_doe_slurm: submitted array job $job"
-# kill the first task seen running
+# kill the first task seen running whose status says so (it has started its solver)
 killed=""
 i=0
 while [ -z "$killed" ]; do
-  killed=$(squeue -h -j "$job" -t R -o %K 2>/dev/null | head -n 1)
-  i=$((i + 1)); [ $i -gt 600 ] && fail "no task of $job ran within 120 s"
-  [ -z "$killed" ] && sleep 0.2
+  for t in $(squeue -h -j "$job" -t R -o %K 2>/dev/null); do
+    grep -q '"state":[[:space:]]*"running"' "$study/points/000$t/status.json" 2>/dev/null \
+      && { killed=$t; break; }
+  done
+  i=$((i + 1)); [ $i -gt 1200 ] && fail "no task of $job ran within 120 s"
+  [ -z "$killed" ] && sleep 0.1
 done
 scancel "${job}_${killed}" || fail "scancel ${job}_${killed}"
 echo "t_doe_slurm: cancelled task ${job}_${killed}"
