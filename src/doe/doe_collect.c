@@ -165,13 +165,7 @@ static int write_json(const char *dir, const aems_doe_table *t, aems_error *err)
         cJSON *fv = cJSON_AddObjectToObject(o, "factors");
         for (size_t f = 0; f < t->plan.n_factors; f++)
             cJSON_AddItemToObject(fv, t->plan.factor[f].label, doe_json_number(r->factor[f]));
-        cJSON *lms = cJSON_AddObjectToObject(o, "lms");
-        cJSON_AddItemToObject(lms, "x1_max_m", doe_json_number(r->x1_max_m));
-        cJSON_AddItemToObject(lms, "crush_k1_max_m", doe_json_number(r->crush_m[0]));
-        cJSON_AddItemToObject(lms, "crush_k2_max_m", doe_json_number(r->crush_m[1]));
-        cJSON_AddItemToObject(lms, "peak_decel_g", doe_json_number(r->peak_decel_g));
-        cJSON_AddItemToObject(lms, "cfc60_peak_g", doe_json_number(r->cfc60_peak_g));
-        cJSON_AddNumberToObject(lms, "crash_mode", r->crash_mode);
+        cJSON_AddItemToObject(o, "lms", doe_lms_json(r));
         cJSON *fe = cJSON_AddObjectToObject(o, "fe");
         cJSON_AddItemToObject(fe, "total_mass_kg", doe_json_number(r->fe_mass_kg));
         cJSON_AddItemToObject(fe, "mass_dev", doe_json_number(r->fe_mass_dev));

@@ -145,15 +145,13 @@ static int make_dir(const char *path, aems_error *err)
 static void add_predictions(cJSON *pt, const aems_pipeline_result *r)
 {
     const aems_lms_metrics *m = &r->lms.metrics;
-    cJSON *lms = cJSON_AddObjectToObject(pt, "lms");
-    cJSON_AddItemToObject(lms, "x1_max_m", doe_json_number(m->x1_max_m));
-    cJSON_AddItemToObject(lms, "crush_k1_max_m", doe_json_number(m->d_max_m[0]));
-    cJSON_AddItemToObject(lms, "crush_k2_max_m", doe_json_number(m->d_max_m[1]));
-    cJSON_AddItemToObject(lms, "peak_decel_g", doe_json_number(m->peak_decel_g));
-    cJSON_AddItemToObject(lms, "cfc60_peak_g", doe_json_number(r->decel_cfc_peak_g));
-    cJSON_AddItemToObject(lms, "absorbed_k1_J", doe_json_number(m->absorbed_J[0]));
-    cJSON_AddItemToObject(lms, "absorbed_k2_J", doe_json_number(m->absorbed_J[1]));
-    cJSON_AddNumberToObject(lms, "crash_mode", m->crash_mode);
+    aems_doe_row row = {.x1_max_m = m->x1_max_m,
+                        .crush_m = {m->d_max_m[0], m->d_max_m[1]},
+                        .peak_decel_g = m->peak_decel_g,
+                        .cfc60_peak_g = r->decel_cfc_peak_g,
+                        .absorbed_J = {m->absorbed_J[0], m->absorbed_J[1]},
+                        .crash_mode = m->crash_mode};
+    cJSON_AddItemToObject(pt, "lms", doe_lms_json(&row));
     cJSON_AddBoolToObject(pt, "verdict_pass", r->verdict_pass != 0);
     cJSON_AddItemToObject(pt, "fe_total_mass_kg", doe_json_number(r->mass.total_kg));
 }

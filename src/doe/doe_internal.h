@@ -39,6 +39,10 @@ cJSON *doe_json_number(double v);
 /* A number member of obj, or NAN when absent or null. */
 double doe_json_get(const cJSON *obj, const char *key);
 
+/* The LMS predictions of a row as the "lms" object of doe.json and collect.json. */
+struct aems_doe_row;
+cJSON *doe_lms_json(const struct aems_doe_row *r);
+
 /* Whether a path can stand inside submit.sbatch (no quote, $, `, \, %, newline). */
 int doe_path_is_plain(const char *path);
 

@@ -158,18 +158,13 @@ static char *attr(xmlNodePtr n, const char *name)
     return (char *)xmlGetProp(n, (const xmlChar *)name);
 }
 
-/* Parse a whole number text as a finite double; 0 on success. */
+/* A number the schema has already checked for syntax (numberList, number): only its range
+ * is left to check here; 0 on success. */
 static int parse_number(const char *s, double *out)
 {
-    char *end;
     errno = 0;
-    double v = strtod(s, &end);
-    while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r')
-        end++;
-    if (end == s || *end || errno == ERANGE || !isfinite(v))
-        return -1;
-    *out = v;
-    return 0;
+    *out = strtod(s, NULL);
+    return errno == ERANGE || !isfinite(*out) ? -1 : 0;
 }
 
 /* Whether `unit` is one the design file accepts for the factor's quantity. */

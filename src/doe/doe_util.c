@@ -13,6 +13,7 @@
 
 #include <libxml/parser.h>
 
+#include "aems/doe.h"
 #include "aems/io.h"
 
 xmlDocPtr doe_read_doc(const char *path, aems_error *err)
@@ -109,4 +110,18 @@ int doe_path_is_plain(const char *path)
         if (strchr("\"'$`\\%\n\r", *p) || (unsigned char)*p < 0x20)
             return 0;
     return 1;
+}
+
+cJSON *doe_lms_json(const aems_doe_row *r)
+{
+    cJSON *lms = cJSON_CreateObject();
+    cJSON_AddItemToObject(lms, "x1_max_m", doe_json_number(r->x1_max_m));
+    cJSON_AddItemToObject(lms, "crush_k1_max_m", doe_json_number(r->crush_m[0]));
+    cJSON_AddItemToObject(lms, "crush_k2_max_m", doe_json_number(r->crush_m[1]));
+    cJSON_AddItemToObject(lms, "peak_decel_g", doe_json_number(r->peak_decel_g));
+    cJSON_AddItemToObject(lms, "cfc60_peak_g", doe_json_number(r->cfc60_peak_g));
+    cJSON_AddItemToObject(lms, "absorbed_k1_J", doe_json_number(r->absorbed_J[0]));
+    cJSON_AddItemToObject(lms, "absorbed_k2_J", doe_json_number(r->absorbed_J[1]));
+    cJSON_AddNumberToObject(lms, "crash_mode", r->crash_mode);
+    return lms;
 }
