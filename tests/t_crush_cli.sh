@@ -112,7 +112,7 @@ assert round(r1["sum_pm_dynamic_N"] / 1e3, 1) == 79.8 and round(r2["sum_pm_dynam
 assert round(r1["fs_N"] / 1e3, 1) == 66.9 and round(r2["fs_N"] / 1e3, 1) == 49.7
 assert r1["force_ok"] is False and r2["force_ok"] is True
 assert r1["stroke_ok"] is False and abs(r1["usable_stroke_m"] - 0.2555) < 1e-12
-assert any("region 1: tubes' mean force" in w for w in k["warnings"]), k["warnings"]
+assert any("region 1: tubes' Pm,dyn 79.79 kN above" in w for w in k["warnings"]), k["warnings"]
 for m in k["members"]:
     for key in ["mode", "pm_static_N", "pm_dynamic_N", "fold_half_wavelength_m", "pcr_over_pm"]:
         assert key in m, key

@@ -6,12 +6,15 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cmocka.h>
 
 #include "aems/column.h"
 #include "aems/crush.h"
+#include "aems/design.h"
 #include "aems/lms.h"
 
 static void assert_abs(double got, double want, double tol)
@@ -324,7 +327,7 @@ static void test_design_check_table5(void **state)
                1e-15);
     assert_true(k.any_extrapolated);
     assert_int_equal(k.n_warnings, 4);
-    assert_contains(k.warnings[0], "region 1: tubes' mean force");
+    assert_contains(k.warnings[0], "region 1: tubes' Pm,dyn 79.79 kN above F̄s,1 66.91 kN by 19.2 % (tol. 10 %)");
     assert_contains(k.warnings[1], "region 1: Lc1 350.0 mm exceeds the tubes' usable stroke 255.5");
     /* the tubes' envelope energy, eq. 9 rearranged with their own forces */
     const aems_crush_region_check *g = &k.region[1];
@@ -414,6 +417,48 @@ static void test_crush_tuning_impossible(void **state)
     assert_contains(err.message, "crush tuning: region 1's tubes absorb at most");
 }
 
+/* <springs tuning="paper|crush"> (schema/aems-design.xsd): default paper, crush read, any
+ * other value a schema error at the <springs> line. Run from the repository root. */
+static char *example_with(const char *springs_tag)
+{
+    FILE *f = fopen("examples/paper-validation.xml", "rb");
+    assert_non_null(f);
+    static char buf[1 << 16];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    char *at = strstr(buf, "<springs>");
+    assert_non_null(at);
+    size_t len = n + strlen(springs_tag) + 1;
+    char *out = malloc(len);
+    assert_non_null(out);
+    snprintf(out, len, "%.*s%s%s", (int)(at - buf), buf, springs_tag, at + strlen("<springs>"));
+    return out;
+}
+
+static void test_design_file_tuning(void **state)
+{
+    (void)state;
+    static aems_design d;
+    static aems_design_diags g;
+    aems_error e;
+    const char *tags[3] = {"<springs>", "<springs tuning=\"paper\">", "<springs tuning=\"crush\">"};
+    const int want[3] = {AEMS_DESIGN_TUNING_PAPER, AEMS_DESIGN_TUNING_PAPER,
+                         AEMS_DESIGN_TUNING_CRUSH};
+    for (int k = 0; k < 3; k++) {
+        char *x = example_with(tags[k]);
+        if (aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e) != AEMS_OK)
+            fail_msg("%s: %s", tags[k], e.message);
+        assert_int_equal(d.spring_tuning, want[k]);
+        free(x);
+    }
+    char *x = example_with("<springs tuning=\"fast\">");
+    assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e), AEMS_EPARSE);
+    assert_contains(e.message, "attribute 'tuning'");
+    assert_contains(e.message, "'fast'");
+    free(x);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -423,6 +468,7 @@ int main(void)
         cmocka_unit_test(test_design_check_table5),
         cmocka_unit_test(test_crush_tuning_identity),
         cmocka_unit_test(test_crush_tuning_impossible),
+        cmocka_unit_test(test_design_file_tuning),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

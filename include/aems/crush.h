@@ -229,6 +229,11 @@ int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
  * `lo`, history not needed); take each region's closing speed when it starts to crush (k2: v2
  * at its yield, k1: v1 − v2 at its yield; a spring that never yields keeps its V) and repeat
  * until the speeds change by ≤ 1e-6 m/s (at most AEMS_CRUSH_TUNE_MAX_ITERATIONS rounds). */
+/* Closing speed of each region when it starts to crush, from a run's history (events are
+ * samples): k2 v2, k1 v1 − v2 at the first sample after its yield; v[j] is kept when spring j
+ * never yields. */
+void aems_crush_closing_speeds(const aems_lms_result *r, double v_m_per_s[2]);
+
 int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
                     const aems_crush_design_options *o, const aems_lms_options *lo,
                     aems_crush_tuned *out, aems_error *err);

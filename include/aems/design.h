@@ -143,7 +143,15 @@ typedef struct aems_design {
     aems_design_columns columns;
     aems_design_export export_;
     aems_design_output output;
+    /* --- additive fields (issue 13) --- */
+    int spring_tuning;             /* aems_design_tuning: <springs tuning="paper|crush"> */
 } aems_design;
+
+/* How the LMS springs are tuned (docs/crush-model.md). */
+typedef enum aems_design_tuning {
+    AEMS_DESIGN_TUNING_PAPER = 0,  /* F̄s,j = F̄p,j / s_j with s_j of the file (default) */
+    AEMS_DESIGN_TUNING_CRUSH = 1   /* each spring the envelope of its tubes (crush model) */
+} aems_design_tuning;
 
 /* The defaults a design file starts from (spec defaults: e 0.5, v_lock 1e-5 m/s, t_end
  * 0.1 s, exact section, weak axis, C 1, eta 1, 1 % matching tolerance, no gauge rule, layout

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "aems/column.h"
+#include "aems/crush.h"
 #include "aems/design.h"
 #include "aems/error.h"
 #include "aems/lms.h"
@@ -57,6 +58,22 @@ typedef struct aems_stage_status {
 const char *aems_stage_name(int stage);
 const char *aems_stage_state_name(int state);
 
+/* One spring tuning of the design, for the side-by-side comparison of the paper and the crush
+ * tuning (docs/crush-model.md): the same r, γ, V0, masses, Lc, p, q. */
+typedef struct aems_tuning_side {
+    int available;               /* 0: not computed (note says why) */
+    char note[256];
+    double fp_N[2], fs_N[2], s[2];
+    size_t n_members;
+    double t_m[AEMS_COLUMN_MAX_MEMBERS];     /* exact walls (given or sized) */
+    double t_snapped_m[AEMS_COLUMN_MAX_MEMBERS];
+    double fs_tubes_N[2];        /* Σ n Pm,dyn of the gauged walls */
+    int crash_mode;              /* 1 CM1, 2 CM2 */
+    double x1_max_m, peak_decel_g;
+    int matching_pass;
+    int iterations;              /* crush tuning: LMS rounds until the speeds settled */
+} aems_tuning_side;
+
 /* Everything one run computed. Initialise with aems_pipeline_result_init, free with
  * aems_pipeline_result_free. */
 typedef struct aems_pipeline_result {
@@ -80,6 +97,12 @@ typedef struct aems_pipeline_result {
     int verdict_pass;            /* columns all intermediate and matching within tolerance */
     int error_line;              /* design-file line of the element an AEMS_EDESIGN names */
     char verdict[AEMS_ERROR_MSG_MAX];
+    /* --- additive fields (issue 13) --- */
+    int crush_tuned;             /* 1: the springs are the tubes' envelopes (crush tuning) */
+    aems_crush_tuned crush_tuning; /* when crush_tuned */
+    int crush_checked;           /* 1 when `crush` holds the crush check of the columns */
+    aems_crush_design_check crush; /* the tubes against the springs, at the LMS closing speeds */
+    aems_tuning_side tunings[2]; /* [0] paper, [1] crush: side by side */
 } aems_pipeline_result;
 
 void aems_pipeline_result_init(aems_pipeline_result *r);

@@ -379,6 +379,7 @@ int aems_cli_design(int argc, char **argv)
         if (from_design(&d, "built-in", &c, &in))
             return AEMS_EXIT_INPUT;
     }
+    o.tuning = d.spring_tuning; /* <springs tuning="..."> (paper when built in) */
     for (int i = 1; i < argc; i++)
         if (apply_option(argc, argv, &i, &c, &in, &o))
             return AEMS_EXIT_INPUT;

@@ -247,6 +247,7 @@ int aems_cli_lms(int argc, char **argv)
         if (cli_load_design(design_file, &d) != 0)
             return AEMS_EXIT_INPUT;
         c = d.lms;
+        tuning = d.spring_tuning;
         opt.rtol = d.lms_options.rtol;
         opt.output_dt_s = d.output.history_dt_s;
     }

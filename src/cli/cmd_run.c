@@ -12,7 +12,9 @@
 static void usage(FILE *out)
 {
     fprintf(out,
-            "usage: aems run [DESIGN.xml] [-o OUTDIR]\n"
+            "usage: aems run [DESIGN.xml] [-o OUTDIR] [--tuning paper|crush]\n"
+            "  --tuning T  LMS springs: paper (F̄s = F̄p/s) or crush (the tubes' envelopes);\n"
+            "              default: <springs tuning=\"...\"> of the design, else paper\n"
             "  DESIGN.xml  design file (docs/design-file.md); without it the built-in\n"
             "              paper validation case (examples/paper-validation.xml)\n"
             "  -o OUTDIR   output folder (default aems-out)\n"
@@ -24,6 +26,7 @@ static void usage(FILE *out)
 int aems_cli_run(int argc, char **argv)
 {
     const char *design_path = NULL, *outdir = "aems-out";
+    int tuning = -1; /* -1: the design file's */
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
             usage(stdout);
@@ -34,6 +37,10 @@ int aems_cli_run(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
             }
             outdir = argv[++i];
+        } else if (!strcmp(argv[i], "--tuning")) {
+            if (cli_parse_tuning(argv[i], i + 1 < argc ? argv[i + 1] : NULL, &tuning) != 0)
+                return AEMS_EXIT_INPUT;
+            i++;
         } else if (argv[i][0] == '-') {
             fprintf(stderr, "aems run: unknown option '%s'\n", argv[i]);
             usage(stderr);
@@ -49,6 +56,8 @@ int aems_cli_run(int argc, char **argv)
     static aems_design design;
     if (cli_load_design(design_path, &design) != 0)
         return AEMS_EXIT_INPUT;
+    if (tuning >= 0)
+        design.spring_tuning = tuning;
     static aems_pipeline_result res;
     aems_pipeline_result_init(&res);
     aems_error err;

@@ -116,20 +116,17 @@ int aems_crush_check_design(const aems_column_input *ci, const aems_column_resul
         g->stroke_ok = g->lc_m <= g->usable_stroke_m;
         if (!g->force_ok && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
             snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
-                     "region %d: tubes' mean force sum n Pm,dyn %.2f kN %s the spring's "
-                     "F̄s,%d %.2f kN by %.1f %% (tolerance %.0f %%); implied s %.3f",
-                     j + 1, g->sum_pm_dynamic_N / 1e3, g->fs_deviation < 0 ? "misses" : "exceeds",
-                     j + 1, g->fs_N / 1e3, 100.0 * fabs(g->fs_deviation), 100.0 * o->tolerance,
-                     g->implied_s);
+                     "region %d: tubes' Pm,dyn %.2f kN %s F̄s,%d %.2f kN by %.1f %% (tol. %.0f %%)",
+                     j + 1, g->sum_pm_dynamic_N / 1e3, g->fs_deviation < 0 ? "below" : "above",
+                     j + 1, g->fs_N / 1e3, 100.0 * fabs(g->fs_deviation), 100.0 * o->tolerance);
         if (!g->stroke_ok && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
             snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
-                     "region %d: Lc%d %.1f mm exceeds the tubes' usable stroke %.1f mm "
-                     "(effective crush ratio x shortest member)",
+                     "region %d: Lc%d %.1f mm exceeds the tubes' usable stroke %.1f mm",
                      j + 1, j + 1, g->lc_m * 1e3, g->usable_stroke_m * 1e3);
     }
     if (out->any_extrapolated && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
         snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
-                 "crush model extrapolated: a member's C/t lies outside the tested %g..%g",
+                 "crush laws extrapolated: a member's C/t is outside the tested %g..%g",
                  AEMS_CRUSH_CT_TESTED_MIN, AEMS_CRUSH_CT_TESTED_MAX);
     return AEMS_OK;
 }
@@ -263,7 +260,7 @@ int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
 
 /* Closing speed of spring j when it starts to crush: the first sample at which it has left
  * Z1 (k2: v2 against the barrier; k1: v1 − v2). Keeps *v when the spring never yields. */
-static void closing_speeds(const aems_lms_result *r, double v[2])
+void aems_crush_closing_speeds(const aems_lms_result *r, double v[2])
 {
     for (int j = 0; j < 2; j++)
         for (size_t i = 0; i < r->n_history; i++) {
@@ -295,7 +292,7 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
         if ((rc = aems_lms_simulate(&out->lms, &opt, &r, err)))
             break;
         double vn[2] = {v[0], v[1]};
-        closing_speeds(&r, vn);
+        aems_crush_closing_speeds(&r, vn);
         double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
         v[0] = vn[0];
         v[1] = vn[1];

@@ -786,6 +786,10 @@ static void read_design(loader *L, xmlNodePtr root, aems_design *d)
     } else {
         read_spring(L, springs, "k1", &d->lms.spring[0]);
         read_spring(L, springs, "k2", &d->lms.spring[1]);
+        char tu[16];
+        if (attr_of(springs, "tuning", tu, sizeof tu)) /* the schema allows paper|crush */
+            d->spring_tuning = strcmp(tu, "crush") == 0 ? AEMS_DESIGN_TUNING_CRUSH
+                                                        : AEMS_DESIGN_TUNING_PAPER;
     }
     xmlNodePtr sim = child(root, "simulation");
     get_qty(L, sim, "restitution", AEMS_DIM_RATIO, R_UNIT, &d->lms.e_restitution);

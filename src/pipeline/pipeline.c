@@ -2,6 +2,7 @@
  * → mesh. Each stage is one library call on plain structs mapped from the design; a stage
  * that is not in this build is marked missing (never faked). Writing is pipeline_write.c. */
 #include "aems/pipeline.h"
+#include "pipeline_internal.h"
 
 #include "aems/filter.h"
 #include "aems/layout.h"
@@ -279,14 +280,26 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
                   r->sweep.n_feasible, r->sweep.n_points);
     }
 
-    /* 2. tune (eqs. 5–10) */
+    /* 2. tune (eqs. 5–10); crush tuning: the springs are the tubes' envelopes */
+    rc = aems_pipeline_crush_tune(r, err);
+    if (rc != AEMS_OK) {
+        stage_set(r, AEMS_STAGE_TUNE, AEMS_STAGE_FAILED, "crush tuning: %s",
+                  err ? err->message : "failed");
+        return rc;
+    }
     rc = aems_lms_tune(&run->lms, &r->tuning, err);
     if (rc != AEMS_OK) {
         stage_set(r, AEMS_STAGE_TUNE, AEMS_STAGE_FAILED, "%s", err ? err->message : "failed");
         return rc;
     }
-    stage_set(r, AEMS_STAGE_TUNE, AEMS_STAGE_DONE, "Fp1 = %.6g N, Fp2 = %.6g N",
-              r->tuning.spring[0].fp_N, r->tuning.spring[1].fp_N);
+    if (r->crush_tuned)
+        stage_set(r, AEMS_STAGE_TUNE, AEMS_STAGE_DONE,
+                  "Fp1 = %.6g N, Fp2 = %.6g N (crush tuning: s1 = %.4f, s2 = %.4f after %d "
+                  "iterations)", r->tuning.spring[0].fp_N, r->tuning.spring[1].fp_N,
+                  run->lms.spring[0].s, run->lms.spring[1].s, r->crush_tuning.iterations);
+    else
+        stage_set(r, AEMS_STAGE_TUNE, AEMS_STAGE_DONE, "Fp1 = %.6g N, Fp2 = %.6g N",
+                  r->tuning.spring[0].fp_N, r->tuning.spring[1].fp_N);
 
     /* 3. simulate (eqs. 1–14): the history at the design's output interval */
     aems_lms_options o = run->lms_options;
@@ -369,6 +382,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         r->verdict_pass = aems_column_verdict(&r->columns, &v) == AEMS_OK;
         snprintf(r->verdict, sizeof r->verdict, "%s%.900s", r->verdict_pass ? "PASS" : "FAIL: ",
                  r->verdict_pass ? "" : v.message);
+        aems_pipeline_crush_report(r);
         if (!r->columns.all_intermediate) {
             /* a slender member would buckle globally (eq. 23): not a design to mesh */
             r->error_line = member_line(run, v.message);

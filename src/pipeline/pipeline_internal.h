@@ -18,4 +18,19 @@ cJSON *aems_pipeline_summary_json(const aems_pipeline_result *r, const aems_pipe
 /* The LMS time history as CSV text (header with units; fixed %.10g numbers). */
 int aems_pipeline_history_csv(const aems_pipeline_result *r, char **out, size_t *len);
 
+/* The crush tuning of the design as run (when it asks for it): springs s_j from the tubes,
+ * members sized. Before the tune stage. */
+int aems_pipeline_crush_tune(aems_pipeline_result *r, aems_error *err);
+
+/* After the column stage: the crush check of the columns at the LMS closing speeds, and the
+ * paper and crush tunings side by side (the other tuning computed here; its failure is a
+ * note, never an error of the run). */
+void aems_pipeline_crush_report(aems_pipeline_result *r);
+
+/* The "crush" object of design.json (NULL when not checked). */
+cJSON *aems_pipeline_crush_json(const aems_pipeline_result *r);
+
+/* summary.json "spring_tunings": {"used": "paper"|"crush", "paper": {...}, "crush": {...}}. */
+cJSON *aems_pipeline_tunings_json(const aems_pipeline_result *r);
+
 #endif

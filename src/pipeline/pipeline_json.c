@@ -251,6 +251,9 @@ cJSON *aems_pipeline_design_json(const aems_pipeline_result *r)
     cJSON_AddBoolToObject(mt, "equal_counts", mr->equal_counts);
     cJSON_AddBoolToObject(o, "all_intermediate", c->all_intermediate);
     cJSON_AddBoolToObject(o, "pass", c->pass);
+    cJSON *crush = aems_pipeline_crush_json(r);
+    if (crush)
+        cJSON_AddItemToObject(o, "crush", crush);
     return o;
 }
 
@@ -292,6 +295,9 @@ cJSON *aems_pipeline_summary_json(const aems_pipeline_result *r, const aems_pipe
     }
     if (r->stage[AEMS_STAGE_COLUMNS].state == AEMS_STAGE_DONE)
         cJSON_AddItemToObject(o, "columns", aems_pipeline_design_json(r));
+    cJSON *tu = aems_pipeline_tunings_json(r);
+    if (tu)
+        cJSON_AddItemToObject(o, "spring_tunings", tu);
     if (r->stage[AEMS_STAGE_MESH].state == AEMS_STAGE_DONE) {
         const aems_fe_mass_balance *m = &r->mass;
         cJSON *mb = cJSON_AddObjectToObject(o, "fe_mass_balance");

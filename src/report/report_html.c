@@ -358,6 +358,9 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     if (r->stage[AEMS_STAGE_COLUMNS].state != AEMS_STAGE_DONE)
         missing(body, r, AEMS_STAGE_COLUMNS);
     table(body, &t[RPT_MATCHING]);
+    table(body, &t[RPT_CRUSH]);
+    table(body, &t[RPT_CRUSH_REGIONS]);
+    table(body, &t[RPT_TUNINGS]);
     table(body, &t[RPT_MASS]);
     table(body, &t[RPT_DECKS]);
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE) {

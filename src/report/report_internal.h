@@ -29,6 +29,9 @@ enum {
     RPT_METRICS,
     RPT_MEMBERS,
     RPT_MATCHING,
+    RPT_CRUSH,          /* members' mean crushing force (issue 13) */
+    RPT_CRUSH_REGIONS,  /* each region's tubes against its spring, and the warnings */
+    RPT_TUNINGS,        /* paper and crush tuning side by side */
     RPT_MASS,
     RPT_DECKS,
     RPT_COUNT

@@ -232,6 +232,94 @@ static void matching(const aems_pipeline_result *r, rpt_table *t)
         r->columns.all_intermediate ? "yes" : "NO", "—");
 }
 
+static void crush_members(const aems_pipeline_result *r, rpt_table *t)
+{
+    if (!r->crush_checked)
+        return;
+    head(t, "table-crush", "Mean crushing force of the members (Abramowicz & Jones)", 11,
+         "member", "region", "t gauge (mm)", "mode", "C/t", "Pm (kN)", "Pm,dyn (kN)",
+         "H (mm)", "strain rate (1/s)", "usable stroke (mm)", "P̄cr/Pm,dyn");
+    for (size_t i = 0; i < r->crush.n_members; i++) {
+        const aems_crush_member_check *m = &r->crush.members[i];
+        char c[11][32];
+        snprintf(c[1], 32, "%d", m->region);
+        snprintf(c[4], 32, "%.1f%s", m->crush.c_over_t, m->crush.extrapolated ? " (beyond tests)" : "");
+        row(t, 0, m->name, c[1], fmt(c[2], "%.2f", m->t_m * 1e3),
+            aems_crush_mode_name(m->crush.mode), c[4], fmt(c[5], "%.3f", m->crush.pm_static_N / 1e3),
+            fmt(c[6], "%.3f", m->crush.pm_dynamic_N / 1e3),
+            fmt(c[7], "%.2f", m->crush.fold_half_wavelength_m * 1e3),
+            fmt(c[8], "%.2f", m->crush.strain_rate_per_s),
+            fmt(c[9], "%.1f", m->crush.usable_stroke_m * 1e3), fmt(c[10], "%.3f", m->pcr_over_pm));
+    }
+}
+
+static void crush_regions(const aems_pipeline_result *r, rpt_table *t)
+{
+    if (!r->crush_checked)
+        return;
+    head(t, "table-crush-regions", "Tubes against their LMS springs", 10, "region",
+         "closing speed (m/s)", "Σ n Pm,dyn (kN)", "F̄s (kN)", "deviation (%)", "implied s",
+         "usable stroke (mm)", "Lc (mm)", "tubes' energy (kJ)", "E_j (kJ)");
+    for (int j = 0; j < 2; j++) {
+        const aems_crush_region_check *g = &r->crush.region[j];
+        char c[10][32];
+        snprintf(c[0], 32, "%d", j + 1);
+        row(t, g->force_ok && g->stroke_ok ? 1 : 2, c[0], fmt(c[1], "%.3f", g->closing_speed_m_per_s),
+            fmt(c[2], "%.3f", g->sum_pm_dynamic_N / 1e3), fmt(c[3], "%.3f", g->fs_N / 1e3),
+            fmt(c[4], "%+.1f", 100.0 * g->fs_deviation), fmt(c[5], "%.3f", g->implied_s),
+            fmt(c[6], "%.1f", g->usable_stroke_m * 1e3), fmt(c[7], "%.1f", g->lc_m * 1e3),
+            fmt(c[8], "%.3f", g->e_tubes_J / 1e3), fmt(c[9], "%.3f", g->e_J / 1e3));
+    }
+    for (int k = 0; k < r->crush.n_warnings; k++) {
+        char w[RPT_CELL];
+        snprintf(w, sizeof w, "%.*s", RPT_CELL - 1, r->crush.warnings[k]);
+        row(t, 2, "warning", w, "", "", "", "", "", "", "", "");
+    }
+}
+
+static void tunings(const aems_pipeline_result *r, rpt_table *t)
+{
+    const aems_tuning_side *p = &r->tunings[0], *c = &r->tunings[1];
+    if (!p->available && !c->available)
+        return;
+    head(t, "table-tunings", "Paper tuning (s = F̄p/F̄s given) and crush tuning side by side", 3,
+         "quantity", r->crush_tuned ? "paper" : "paper (used)",
+         r->crush_tuned ? "crush (used)" : "crush");
+    char a[32], b[32];
+    if (!c->available || !p->available) {
+        char note[RPT_CELL];
+        snprintf(note, sizeof note, "%.*s", RPT_CELL - 1, !c->available ? c->note : p->note);
+        row(t, 2, "not available", !p->available ? note : "—", !c->available ? note : "—");
+        return;
+    }
+    for (int j = 0; j < 2; j++) {
+        char n[48];
+        snprintf(n, sizeof n, "F̄p,%d (kN)", j + 1);
+        row(t, 0, n, fmt(a, "%.3f", p->fp_N[j] / 1e3), fmt(b, "%.3f", c->fp_N[j] / 1e3));
+        snprintf(n, sizeof n, "F̄s,%d (kN)", j + 1);
+        row(t, 0, n, fmt(a, "%.3f", p->fs_N[j] / 1e3), fmt(b, "%.3f", c->fs_N[j] / 1e3));
+        snprintf(n, sizeof n, "Σ n Pm,dyn of region %d's tubes (kN)", j + 1);
+        row(t, 0, n, fmt(a, "%.3f", p->fs_tubes_N[j] / 1e3), fmt(b, "%.3f", c->fs_tubes_N[j] / 1e3));
+        snprintf(n, sizeof n, "s%d", j + 1);
+        row(t, 0, n, fmt(a, "%.4f", p->s[j]), fmt(b, "%.4f", c->s[j]));
+    }
+    for (size_t i = 0; i < p->n_members && i < r->column_in.n_members; i++) {
+        char n[64];
+        snprintf(n, sizeof n, "t %.32s exact / gauge (mm)", r->column_in.members[i].name);
+        snprintf(a, sizeof a, "%.4f / %.2f", p->t_m[i] * 1e3, p->t_snapped_m[i] * 1e3);
+        snprintf(b, sizeof b, "%.4f / %.2f", c->t_m[i] * 1e3, c->t_snapped_m[i] * 1e3);
+        row(t, 0, n, a, b);
+    }
+    row(t, 0, "matching (eq. 24, gauges)", p->matching_pass ? "PASS" : "FAIL",
+        c->matching_pass ? "PASS" : "FAIL");
+    row(t, 0, "crash mode", p->crash_mode == 2 ? "CM2" : "CM1", c->crash_mode == 2 ? "CM2" : "CM1");
+    row(t, 0, "x1 max (m)", fmt(a, "%.4f", p->x1_max_m), fmt(b, "%.4f", c->x1_max_m));
+    row(t, 0, "peak payload deceleration (g)", fmt(a, "%.3f", p->peak_decel_g),
+        fmt(b, "%.3f", c->peak_decel_g));
+    snprintf(b, sizeof b, "%d", c->iterations);
+    row(t, 0, "crush-tuning iterations", "—", b);
+}
+
 static void mass(const aems_pipeline_result *r, rpt_table *t)
 {
     head(t, "table-mass", "FE mass balance (paper Table 3)", 3, "mass", "value", "unit");
@@ -291,6 +379,9 @@ void aems_report_tables(const aems_pipeline_result *r, rpt_table *t)
     metrics(r, &t[RPT_METRICS]);
     members(r, &t[RPT_MEMBERS]);
     matching(r, &t[RPT_MATCHING]);
+    crush_members(r, &t[RPT_CRUSH]);
+    crush_regions(r, &t[RPT_CRUSH_REGIONS]);
+    tunings(r, &t[RPT_TUNINGS]);
     mass(r, &t[RPT_MASS]);
     decks(r, &t[RPT_DECKS]);
 }
