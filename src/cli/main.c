@@ -16,6 +16,7 @@ static const struct {
     {"export", aems_cli_export, "write the shell FE decks (LS-DYNA, Abaqus, CalculiX, VTU)"},
     {"verify", aems_cli_verify, "run CalculiX on exported verification decks"},
     {"crush", aems_cli_crush, "mean crushing force of one thin-walled tube (A&J 1984/1986)"},
+    {"pulse", aems_cli_pulse, "the payload pulse for a sled model (LS-DYNA curve) and its OLC"},
     {"doe", aems_cli_doe, "a design of experiments: generate, run (Slurm or local), collect"},
 };
 
