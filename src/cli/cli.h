@@ -17,6 +17,7 @@ int aems_cli_run(int argc, char **argv);
 int aems_cli_crush(int argc, char **argv);
 int aems_cli_doe(int argc, char **argv);
 int aems_cli_pulse(int argc, char **argv);
+int aems_cli_fe(int argc, char **argv);
 
 /* Parse a finite double for option `opt`; on failure print "aems: OPT: 'VAL' is not a
  * number" to stderr and return -1. */

@@ -18,6 +18,7 @@ static const struct {
     {"crush", aems_cli_crush, "mean crushing force of one thin-walled tube (A&J 1984/1986)"},
     {"pulse", aems_cli_pulse, "the payload pulse for a sled model (LS-DYNA curve) and its OLC"},
     {"doe", aems_cli_doe, "a design of experiments: generate, run (Slurm or local), collect"},
+    {"fe", aems_cli_fe, "read OpenRadioss results of the decks against the LMS (--run: run it)"},
 };
 
 static void usage(FILE *out)

@@ -2,6 +2,7 @@
  * libxml2 tree: the tables of report_tables.c, the verdict, and inline SVG plots
  * (svg_plot.c) of the LMS histories and the sweep maps. The style sheet is the embedded
  * templates/report/style.css, inlined. Serialised as XHTML so that it parses as XML too. */
+#include "aems/feresults.h"
 #include "aems/report.h"
 #include "aems/template.h"
 #include "embedded.h"
@@ -368,11 +369,18 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
         missing(body, r, AEMS_STAGE_DECKS);
     }
     free(t);
+    int rc = rpt_render_page(body, title, r->design.source, out, len, err);
+    xmlFreeDoc(doc);
+    return rc;
+}
 
-    /* the page: templates/report/report.html with the body built above */
+int rpt_render_page(xmlNodePtr body, const char *title, const char *source, char **out,
+                    size_t *len, aems_error *err)
+{
+    /* the page: templates/report/report.html with the body built by the caller */
     int rc = AEMS_ENOMEM;
     aems_template_vars *v = aems_template_vars_new();
-    char *etitle = escape(title), *esrc = escape(r->design.source);
+    char *etitle = escape(title), *esrc = escape(source);
     body_ctx bc = {body};
     char *buf = NULL;
     size_t n = 0;
@@ -391,7 +399,6 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     xmlFree(etitle);
     xmlFree(esrc);
     aems_template_vars_free(v);
-    xmlFreeDoc(doc);
     if (rc != AEMS_OK) {
         free(buf);
         return rc;
@@ -399,4 +406,193 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     *out = buf;
     *len = n;
     return AEMS_OK;
+}
+
+/* ---- fe_report.html: the FE run laid over the LMS (aems fe DIR, aems/feresults.h) ------- */
+
+typedef struct fe_arrays {
+    double *a[24];
+    size_t n;
+} fe_arrays;
+
+/* v * s as a new array kept in `keep` (NULL on failure or an empty v). */
+static const double *fe_scaled(fe_arrays *keep, const double *v, size_t n, double s)
+{
+    if (!v || !n || keep->n == sizeof keep->a / sizeof keep->a[0])
+        return NULL;
+    double *o = malloc(n * sizeof *o);
+    if (!o)
+        return NULL;
+    for (size_t j = 0; j < n; j++)
+        o[j] = v[j] * s;
+    keep->a[keep->n++] = o;
+    return o;
+}
+
+static void fe_series(aems_plot *p, const char *label, const double *x, const double *y,
+                      size_t n, int dashed)
+{
+    if (x && y && n)
+        series(p, label, x, y, n, dashed);
+}
+
+static void fe_cell(char *c, double v, const char *fmt)
+{
+    if (isfinite(v))
+        snprintf(c, RPT_CELL, fmt, v);
+    else
+        snprintf(c, RPT_CELL, "-");
+}
+
+static void fe_tables(const aems_fe_results *r, rpt_table *t)
+{
+    const aems_fe_listing *l = &r->listing;
+    rpt_table *s = &t[0];
+    snprintf(s->id, sizeof s->id, "table-fe-solver");
+    snprintf(s->title, sizeof s->title, "Solver run");
+    s->n_cols = 2;
+    snprintf(s->head[0], RPT_CELL, "item");
+    snprintf(s->head[1], RPT_CELL, "value");
+    char (*row)[RPT_CELL];
+#define FE_ROW(name, ...)                                   \
+    do {                                                    \
+        row = s->cell[s->n_rows++];                         \
+        snprintf(row[0], RPT_CELL, "%s", name);             \
+        snprintf(row[1], RPT_CELL, __VA_ARGS__);            \
+    } while (0)
+    FE_ROW("solver", "%s", r->solver_name);
+    FE_ROW("time history", "%.90s", r->th_file);
+    FE_ROW("completed (Engine: NORMAL TERMINATION)", "%s", l->completed ? "yes" : "no");
+    s->row_class[s->n_rows - 1] = l->completed ? 1 : 2;
+    FE_ROW("Starter errors", "%d", l->starter_errors);
+    s->row_class[s->n_rows - 1] = l->starter_errors == 0 ? 1 : 2;
+    FE_ROW("Starter warnings", "%d", l->starter_warnings);
+    for (size_t i = 0; i < l->n_warnings && s->n_rows + 6 < RPT_MAX_ROWS; i++)
+        FE_ROW("  warning", "ID %d (x%d): %s", l->warnings[i].id, l->warnings[i].count,
+               l->warnings[i].text);
+    for (size_t i = 0; i < l->n_errors && s->n_rows + 6 < RPT_MAX_ROWS; i++)
+        FE_ROW("  error", "ID %d (x%d): %s", l->errors[i].id, l->errors[i].count,
+               l->errors[i].text);
+    FE_ROW("wall time Starter + Engine (s)", "%.2f",
+           (isfinite(l->starter_wall_s) ? l->starter_wall_s : 0) +
+               (isfinite(l->engine_wall_s) ? l->engine_wall_s : 0));
+    FE_ROW("cycles", "%ld", l->cycles);
+    FE_ROW("energy error at the last cycle (%)", "%.2f", 100.0 * l->energy_error_last);
+    FE_ROW("(IE + KE) / KE0 at the end", "%.4f", r->energy_ratio_end_fe);
+    FE_ROW("deck units", "%s", r->units);
+#undef FE_ROW
+
+    rpt_table *d = &t[1];
+    snprintf(d->id, sizeof d->id, "table-fe-diff");
+    snprintf(d->title, sizeof d->title, "FE against LMS (differences as measured)");
+    d->n_cols = 6;
+    const char *h[] = {"quantity", "unit", "FE", "LMS", "FE - LMS", "FE / LMS - 1 (%)"};
+    for (size_t c = 0; c < 6; c++)
+        snprintf(d->head[c], RPT_CELL, "%s", h[c]);
+    for (size_t i = 0; i < r->n_diffs && d->n_rows < RPT_MAX_ROWS - 2; i++) {
+        const aems_fe_diff *q = &r->diff[i];
+        char (*c)[RPT_CELL] = d->cell[d->n_rows++];
+        snprintf(c[0], RPT_CELL, "%s", q->quantity);
+        snprintf(c[1], RPT_CELL, "%s", q->unit);
+        fe_cell(c[2], q->fe * q->scale, "%.4g");
+        fe_cell(c[3], q->lms * q->scale, "%.4g");
+        fe_cell(c[4], (q->fe - q->lms) * q->scale, "%.4g");
+        fe_cell(c[5], q->lms != 0 ? 100.0 * (q->fe - q->lms) / fabs(q->lms) : NAN, "%.1f");
+    }
+    char (*c)[RPT_CELL] = d->cell[d->n_rows++];
+    snprintf(c[0], RPT_CELL, "crash mode");
+    snprintf(c[2], RPT_CELL, "%s", r->crash_mode_fe);
+    snprintf(c[3], RPT_CELL, "%s", r->crash_mode_lms[0] ? r->crash_mode_lms : "-");
+    d->row_class[d->n_rows - 1] = strcmp(r->crash_mode_fe, r->crash_mode_lms) ? 2 : 1;
+    c = d->cell[d->n_rows++];
+    snprintf(c[0], RPT_CELL, "body reached the wall");
+    snprintf(c[2], RPT_CELL, r->body_reached_wall_fe ? "yes, at %.1f ms" : "no",
+             r->t_body_wall_s_fe * 1e3);
+    snprintf(c[3], RPT_CELL, "no");
+    d->row_class[d->n_rows - 1] = r->body_reached_wall_fe ? 2 : 1;
+
+    rpt_table *m = &t[2];
+    snprintf(m->id, sizeof m->id, "table-fe-members");
+    snprintf(m->title, sizeof m->title, "Members in the FE run");
+    m->n_cols = 4;
+    const char *mh[] = {"member", "region", "energy (kJ)", "energy / region crush (kN)"};
+    for (size_t k = 0; k < 4; k++)
+        snprintf(m->head[k], RPT_CELL, "%s", mh[k]);
+    for (size_t i = 0; i < r->n_members && m->n_rows < RPT_MAX_ROWS; i++) {
+        char (*mc)[RPT_CELL] = m->cell[m->n_rows++];
+        snprintf(mc[0], RPT_CELL, "%s", r->member[i].name);
+        snprintf(mc[1], RPT_CELL, "%d", r->member[i].region);
+        fe_cell(mc[2], r->member[i].energy_J_fe * 1e-3, "%.3f");
+        fe_cell(mc[3], r->member[i].mean_force_N_fe * 1e-3, "%.2f");
+    }
+}
+
+int aems_report_fe_html(const aems_fe_results *r, char **out, size_t *len, aems_error *err)
+{
+    rpt_table *t = calloc(3, sizeof *t);
+    xmlDocPtr doc = xmlNewDoc((const xmlChar *)"1.0");
+    if (!t || !doc) {
+        free(t);
+        xmlFreeDoc(doc);
+        return aems_error_set(err, AEMS_ENOMEM, "fe_report.html: out of memory");
+    }
+    xmlNodePtr html = xmlNewNode(NULL, (const xmlChar *)"html");
+    xmlDocSetRootElement(doc, html);
+    xmlSetNs(html, xmlNewNs(html, (const xmlChar *)XHTML_NS, NULL));
+    xmlNodePtr body = add(html, "body", NULL);
+    char title[1200];
+    snprintf(title, sizeof title, "aems fe: %s against the LMS", r->solver_name);
+    add(body, "h1", title);
+    char src[1200];
+    snprintf(src, sizeof src, "Folder: %s", r->dir);
+    set(add(body, "p", src), "class", "source");
+    if (!r->has_lms)
+        add(body, "p", "No summary.json in the folder: the LMS side is empty (aems run -o DIR "
+                       "writes it).");
+    if (r->note[0])
+        add(body, "p", r->note);
+    fe_tables(r, t);
+    table(body, &t[1]);
+    table(body, &t[0]);
+
+    add(body, "h2", "FE (solid) over LMS (dashed) histories");
+    xmlNodePtr div = add(body, "div", NULL);
+    set(div, "class", "plots");
+    fe_arrays k = {0};
+    const aems_fe_hist *h = &r->fe;
+    const aems_lms_hist *l = &r->lms;
+    const double *tf = fe_scaled(&k, h->t, h->n, 1e3), *tl = fe_scaled(&k, l->t, l->n, 1e3);
+    aems_plot p;
+    p = (aems_plot){.id = "plot-fe-crush", .title = "Crush of each region",
+                    .xlabel = "time t (ms)", .ylabel = "crush δ (mm)"};
+    fe_series(&p, "FE region 1", tf, fe_scaled(&k, h->crush1, h->n, 1e3), h->n, 0);
+    fe_series(&p, "FE region 2", tf, fe_scaled(&k, h->crush2, h->n, 1e3), h->n, 0);
+    fe_series(&p, "LMS δ1", tl, fe_scaled(&k, l->d1, l->n, 1e3), l->n, 1);
+    fe_series(&p, "LMS δ2", tl, fe_scaled(&k, l->d2, l->n, 1e3), l->n, 1);
+    plot(div, &p);
+    p = (aems_plot){.id = "plot-fe-energy", .title = "Energy absorbed per region",
+                    .xlabel = "time t (ms)", .ylabel = "energy (kJ)"};
+    fe_series(&p, "FE region 1 (IE)", tf, fe_scaled(&k, h->e1, h->n, 1e-3), h->n, 0);
+    fe_series(&p, "FE region 2 (IE)", tf, fe_scaled(&k, h->e2, h->n, 1e-3), h->n, 0);
+    fe_series(&p, "LMS work k1", tl, fe_scaled(&k, l->work1, l->n, 1e-3), l->n, 1);
+    fe_series(&p, "LMS work k2", tl, fe_scaled(&k, l->work2, l->n, 1e-3), l->n, 1);
+    plot(div, &p);
+    p = (aems_plot){.id = "plot-fe-wall", .title = "Wall force", .xlabel = "time t (ms)",
+                    .ylabel = "force (kN)"};
+    fe_series(&p, "FE rigid wall", tf, fe_scaled(&k, h->wall_force, h->n, 1e-3), h->n, 0);
+    fe_series(&p, "LMS k2 force", tl, fe_scaled(&k, l->f2, l->n, 1e-3), l->n, 1);
+    plot(div, &p);
+    p = (aems_plot){.id = "plot-fe-decel", .title = "Payload deceleration",
+                    .xlabel = "time t (ms)", .ylabel = "deceleration (g)"};
+    fe_series(&p, "FE body (raw, dv/dt)", tf, h->decel_raw, h->n, 0);
+    fe_series(&p, "FE body (CFC 60)", tf, h->decel_cfc, h->n, 0);
+    fe_series(&p, "LMS payload (raw)", tl, l->decel, l->n, 1);
+    plot(div, &p);
+    table(body, &t[2]);
+    free(t);
+    int rc = rpt_render_page(body, title, r->dir, out, len, err);
+    for (size_t i = 0; i < k.n; i++)
+        free(k.a[i]);
+    xmlFreeDoc(doc);
+    return rc;
 }

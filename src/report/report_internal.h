@@ -40,4 +40,11 @@ enum {
 /* Fill every table of a run. t must hold RPT_COUNT tables (heap: they are large). */
 void aems_report_tables(const aems_pipeline_result *r, rpt_table *t);
 
+/* The page templates/report/report.html around the children of `body` (a libxml2-built
+ * <body>, serialised as XHTML), with `title` and `source` (escaped here). *out malloc'ed. */
+#include <libxml/tree.h>
+#include "aems/error.h"
+int rpt_render_page(xmlNodePtr body, const char *title, const char *source, char **out,
+                    size_t *len, aems_error *err);
+
 #endif
