@@ -49,6 +49,16 @@ static const char *const node_names[] = {"DX", "DY", "DZ", "VX", "VY", "VZ", "AX
                                          "AZ", "VRX", "VRY", "VRZ", "ARX", "ARY", "ARZ"};
 static const char *const force_names[] = {"FNX", "FNY", "FNZ", "FTX", "FTY", "FTZ"};
 
+/* The name of a 1-based variable code in table[0..n), else PREFIX<code>. */
+static void code_name(char *dst, size_t size, const char *const *table, size_t n, int code,
+                      const char *prefix)
+{
+    if (code >= 1 && (size_t)code <= n)
+        snprintf(dst, size, "%s", table[code - 1]);
+    else
+        snprintf(dst, size, "%s%d", prefix, code);
+}
+
 /* th_to_csv's impulse variables: written as their time derivative. */
 static int is_impulse(const char *var, int type)
 {
@@ -217,6 +227,18 @@ static aems_th_column *col_add(colbuf *c)
     return k;
 }
 
+/* Hand the columns and the rows' values over to the table. */
+static void th_take(aems_th *out, colbuf *cb, double **vals, size_t rows, const char *source)
+{
+    out->n_rows = rows;
+    out->n_cols = cb->n;
+    out->col = cb->col;
+    out->v = *vals;
+    cb->col = NULL;
+    *vals = NULL;
+    snprintf(out->source, sizeof out->source, "%s", source);
+}
+
 /* The variable names of the TH groups from a _TITLES file: per variable column, a line with
  * the group type and a line with the name (10 characters each). */
 static char (*read_titles(const char *path, size_t *n))[16]
@@ -304,10 +326,7 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
             if (!c)
                 goto nomem;
             c->kind = AEMS_TH_GLOBAL;
-            if (code >= 1 && (size_t)code <= N_GLOBAL_NAMES)
-                snprintf(c->title, sizeof c->title, "%s", global_names[code - 1]);
-            else
-                snprintf(c->title, sizeof c->title, "GLOBAL%d", code);
+            code_name(c->title, sizeof c->title, global_names, N_GLOBAL_NAMES, code, "GLOBAL");
         }
     }
     part_nvar = calloc((size_t)npart + 1, sizeof *part_nvar);
@@ -336,10 +355,7 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
                 c->kind = AEMS_TH_PART;
                 c->id = id;
                 snprintf(c->title, sizeof c->title, "%s", title);
-                if (code >= 1 && (size_t)code <= N_PART_NAMES)
-                    snprintf(c->var, sizeof c->var, "%s", part_names[code - 1]);
-                else
-                    snprintf(c->var, sizeof c->var, "VAR%d", code);
+                code_name(c->var, sizeof c->var, part_names, N_PART_NAMES, code, "VAR");
             }
         }
     }
@@ -406,12 +422,12 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
                     int code = get_i32(&f, r + 4 * k);
                     if (title_k < n_titles)
                         snprintf(c->var, sizeof c->var, "%s", titles[title_k]);
-                    else if (type == 0 && code >= 1 && code <= 15)
-                        snprintf(c->var, sizeof c->var, "%s", node_names[code - 1]);
-                    else if ((type == 101 || type == 102) && code >= 1 && code <= 6)
-                        snprintf(c->var, sizeof c->var, "%s", force_names[code - 1]);
+                    else if (type == 0)
+                        code_name(c->var, sizeof c->var, node_names, 15, code, "VAR");
+                    else if (type == 101 || type == 102)
+                        code_name(c->var, sizeof c->var, force_names, 6, code, "VAR");
                     else
-                        snprintf(c->var, sizeof c->var, "VAR%d", code);
+                        code_name(c->var, sizeof c->var, NULL, 0, code, "VAR");
                     title_k++;
                     cb.impulse[ci] = is_impulse(c->var, type);
                 }
@@ -469,13 +485,7 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
         }
         rows++;
     }
-    out->n_rows = rows;
-    out->n_cols = m;
-    out->col = cb.col;
-    out->v = vals;
-    cb.col = NULL;
-    vals = NULL;
-    snprintf(out->source, sizeof out->source, "T01");
+    th_take(out, &cb, &vals, rows, "T01");
     snprintf(out->banner, sizeof out->banner, "%s", banner);
     impulses_to_forces(out, cb.impulse);
     goto done;
@@ -634,13 +644,7 @@ int aems_th_read_csv(const char *path, aems_th *out, aems_error *err)
         }
         rows++;
     }
-    out->n_rows = rows;
-    out->n_cols = m;
-    out->col = cb.col;
-    out->v = vals;
-    cb.col = NULL;
-    vals = NULL;
-    snprintf(out->source, sizeof out->source, "CSV");
+    th_take(out, &cb, &vals, rows, "CSV");
     goto done;
 nomem:
     rc = aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);

@@ -12,15 +12,9 @@
 #include "aems/io.h"
 #include "fe_results_internal.h"
 
-static cJSON *num(double v)
-{
-    return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
-}
+#include "json_util.h"
 
-static void add_num(cJSON *o, const char *k, double v)
-{
-    cJSON_AddItemToObject(o, k, num(v));
-}
+#define add_num json_add_num
 
 static cJSON *results_json(const aems_fe_results *r)
 {

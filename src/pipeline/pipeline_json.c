@@ -9,15 +9,10 @@
 
 #include <cjson/cJSON.h>
 
-static cJSON *num(double v)
-{
-    return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
-}
+#include "json_util.h"
 
-static void add_num(cJSON *o, const char *k, double v)
-{
-    cJSON_AddItemToObject(o, k, num(v));
-}
+#define num json_num
+#define add_num json_add_num
 
 static cJSON *axis_json(const aems_design_axis *a)
 {
