@@ -110,16 +110,23 @@ static void check_failure(int rc, const aems_design_diags *diags, const aems_err
         FUZZ_REQUIRE(diags->items[i].line >= 0);
         FUZZ_REQUIRE(strchr(diags->items[i].message, '\n') == NULL);
     }
-    /* "fuzz.xml:LINE: error: MESSAGE" (LINE may be 0 when libxml2 gives none) */
-    const char *m = err->message;
+    /* the error names the file; rendered, it is one "fuzz.xml[:LINE]: error: MESSAGE" line */
+    FUZZ_REQUIRE(strcmp(err->file, FUZZ_NAME) == 0);
+    FUZZ_REQUIRE(err->line >= 0);
+    char text[AEMS_ERROR_FILE_MAX + 2 * AEMS_ERROR_MSG_MAX];
+    aems_error_format(err, text, sizeof text);
+    const char *m = text;
     size_t n = strlen(FUZZ_NAME);
-    FUZZ_REQUIRE(strncmp(m, FUZZ_NAME ":", n + 1) == 0);
-    m += n + 1;
-    FUZZ_REQUIRE(*m >= '0' && *m <= '9');
-    while (*m >= '0' && *m <= '9')
-        m++;
+    FUZZ_REQUIRE(strncmp(m, FUZZ_NAME, n) == 0);
+    m += n;
+    if (err->line > 0) {
+        FUZZ_REQUIRE(*m++ == ':');
+        FUZZ_REQUIRE(*m >= '1' && *m <= '9');
+        while (*m >= '0' && *m <= '9')
+            m++;
+    }
     FUZZ_REQUIRE(strncmp(m, ": error: ", 9) == 0);
-    FUZZ_REQUIRE(strchr(err->message, '\n') == NULL);
+    FUZZ_REQUIRE(strchr(text, '\n') == NULL);
 }
 
 /* One input. Returns 0 (libFuzzer's convention). */

@@ -58,9 +58,11 @@ int aems_fuzz_layout(const uint8_t *data, size_t size)
         /* the reader's own messages name the file; those of aems_layout_check, which the
          * reader calls last, name the layout ("layout NAME: ...") but not the file: a known
          * gap (docs/reliability.md), accepted here so that fuzzing goes on */
-        FUZZ_REQUIRE(strncmp(err.message, LAYOUT_NAME, sizeof LAYOUT_NAME - 1) == 0 ||
-                     strncmp(err.message, "layout ", 7) == 0);
-        FUZZ_REQUIRE(strchr(err.message, '\n') == NULL);
+        char text[AEMS_ERROR_FILE_MAX + 2 * AEMS_ERROR_MSG_MAX];
+        aems_error_format(&err, text, sizeof text);
+        FUZZ_REQUIRE(strncmp(text, LAYOUT_NAME, sizeof LAYOUT_NAME - 1) == 0 ||
+                     strncmp(text, "layout ", 7) == 0);
+        FUZZ_REQUIRE(strchr(text, '\n') == NULL);
     }
     free(l);
     return 0;

@@ -53,8 +53,10 @@ static int block_fn(FILE *out, void *user, aems_error *err)
 /* The message names the template and a line: "[template ]fuzz.tpl:LINE..." */
 static void check_message(const aems_error *err)
 {
-    const char *m = err->message;
-    FUZZ_REQUIRE(memchr(m, '\0', sizeof err->message) != NULL);
+    FUZZ_REQUIRE(memchr(err->message, '\0', sizeof err->message) != NULL);
+    char text[AEMS_ERROR_FILE_MAX + 2 * AEMS_ERROR_MSG_MAX];
+    aems_error_format(err, text, sizeof text);
+    const char *m = text;
     FUZZ_REQUIRE(strchr(m, '\n') == NULL);
     if (strncmp(m, "template ", 9) == 0)
         m += 9;

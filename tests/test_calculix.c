@@ -21,6 +21,15 @@
 #include "aems/mesh.h"
 #include "aems/verify.h"
 
+/* err as the one line aems prints ("FILE:LINE: error: MESSAGE" when it names a file) */
+static const char *errtext(const aems_error *e)
+{
+    static char text[8192];
+    aems_error_format(e, text, sizeof text);
+    return text;
+}
+
+
 /* The .dat that ccx 2.20 wrote for a 1.5 mm tube (mid-surface 88.5 x 148.5 mm, l 0.35 m,
  * E 210 GPa, u 1e-4 m): E A / l u = 210e9 * 7.11e-4 / 0.35 * 1e-4 = 42660 N. */
 static const char *DAT_TUBE =
@@ -84,10 +93,10 @@ static void test_dat_parse_bad(void **state)
     aems_error err;
     const char *cut = " total mass for set K1P and time  0.1000000E+01\n\n";
     assert_int_equal(aems_ccx_dat_parse(cut, strlen(cut), &d, &err), AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "K1P"));
+    assert_non_null(strstr(errtext(&err), "K1P"));
     const char *junk = " total mass for set K1P and time  0.1E+01\n\n   garbage here\n";
     assert_int_equal(aems_ccx_dat_parse(junk, strlen(junk), &d, &err), AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "garbage"));
+    assert_non_null(strstr(errtext(&err), "garbage"));
     /* NaN is what ccx prints for an empty set: it parses (and then fails the comparison) */
     const char *nan = " total mass for set X and time  0.1E+01\n\n      NaN\n";
     assert_int_equal(aems_ccx_dat_parse(nan, strlen(nan), &d, &err), AEMS_OK);
@@ -184,7 +193,7 @@ static void test_ccx_find(void **state)
     assert_string_equal(path, want);
     setenv("PATH", "/nonexistent", 1);
     assert_int_equal(aems_ccx_find(path, sizeof path, &err), AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "calculix-ccx"));
+    assert_non_null(strstr(errtext(&err), "calculix-ccx"));
     if (old) {
         setenv("PATH", old, 1);
         free(old);
@@ -320,7 +329,7 @@ static void test_verify_log_unwritable(void **state)
     aems_error err;
     aems_error_clear(&err);
     assert_int_equal(aems_verify_dir(dir, &o, &r, &err), AEMS_EIO);
-    assert_non_null(strstr(err.message, "ccx_axial_k1p.log"));
+    assert_non_null(strstr(errtext(&err), "ccx_axial_k1p.log"));
     assert_null(r.members);
 }
 
@@ -365,7 +374,7 @@ static void test_verify_no_manifest(void **state)
     assert_int_equal(mkdir(dir, 0755), 0);
     aems_error err;
     assert_int_equal(aems_verify_dir(dir, NULL, &r, &err), AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "aems export --format calculix"));
+    assert_non_null(strstr(errtext(&err), "aems export --format calculix"));
     /* a manifest naming a deck that is not there */
     write_case("nodeck", "", "", 0);
     char inp[500];
@@ -513,7 +522,7 @@ static void test_export_determinism_and_missing_template(void **state)
     }
     aems_export_options o = {.templates_dir = d3}; /* holds no calculix/ folder */
     assert_int_equal(aems_export_calculix(m, d3, &o, &err), AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "calculix/axial.inp"));
+    assert_non_null(strstr(errtext(&err), "calculix/axial.inp"));
     snprintf(p1, sizeof p1, "%s/ccx_axial_k1p.inp", d3);
     assert_int_not_equal(access(p1, F_OK), 0);
     snprintf(p1, sizeof p1, "%s/%s", d3, AEMS_VERIFY_MANIFEST);

@@ -14,6 +14,15 @@
 
 #include "aems/design.h"
 
+/* err as the one line aems prints ("FILE:LINE: error: MESSAGE" when it names a file) */
+static const char *errtext(const aems_error *e)
+{
+    static char text[8192];
+    aems_error_format(e, text, sizeof text);
+    return text;
+}
+
+
 /* A complete small design with one placeholder %s inside <columns> for extra members and
  * one %s at the end of the root for extra sections; used to build bad variants. */
 static const char *base_head =
@@ -121,7 +130,7 @@ static void test_schema_errors_do_not_hide_value_errors(void **state)
     assert_diag(&g, 6, "element 'k1', element 'q': q = 0.015 must be greater than p = 0.02");
     /* no repeat of the schema's rho and unit errors, no follow-up from the unusable values */
     assert_sorted_count(&g, 4);
-    assert_non_null(strstr(e.message, "t.xml:3: error: "));
+    assert_non_null(strstr(errtext(&e), "t.xml:3: error: "));
 }
 
 /* A missing child the schema reports is not reported again; a member list the schema cut
@@ -327,7 +336,7 @@ static void test_all_errors_at_once(void **state)
     assert_diag(&g, 14, "Element 'h': the value '1o0' is not a finite number");
     assert_diag(&g, 15, "attribute 'colour'");
     assert_diag(&g, 16, "Element 'widget'");
-    assert_non_null(strstr(e.message, "t.xml:14: error: "));
+    assert_non_null(strstr(errtext(&e), "t.xml:14: error: "));
 }
 
 /* Value errors after the schema: ranges, p < q, shares, member length, mixed thickness. */
@@ -416,7 +425,7 @@ static void test_malformed_and_wrong_root(void **state)
                          "</aems-design>\n";
     assert_int_equal(load_text(broken, &d, &g, &e), AEMS_EPARSE);
     assert_diag(&g, 4, "mismatch");
-    assert_non_null(strstr(e.message, "t.xml:4: error: "));
+    assert_non_null(strstr(errtext(&e), "t.xml:4: error: "));
     const char *root = "<?xml version=\"1.0\"?>\n<design version=\"1\"/>\n";
     assert_int_equal(load_text(root, &d, &g, &e), AEMS_EPARSE);
     assert_diag(&g, 2, "Element 'design'");
@@ -491,7 +500,7 @@ static void test_file_errors(void **state)
     aems_design_diags g;
     aems_error e;
     assert_int_equal(aems_design_load_file("tests/no-such-design.xml", &d, &g, &e), AEMS_EIO);
-    assert_non_null(strstr(e.message, "tests/no-such-design.xml: error: cannot open"));
+    assert_non_null(strstr(errtext(&e), "tests/no-such-design.xml: error: cannot open"));
     /* too large: refused before parsing */
     size_t n = AEMS_DESIGN_FILE_MAX + 10;
     char *big = malloc(n);

@@ -14,6 +14,15 @@
 #include "aems/layout.h"
 #include "aems/mesh.h"
 
+/* err as the one line aems prints ("FILE:LINE: error: MESSAGE" when it names a file) */
+static const char *errtext(const aems_error *e)
+{
+    static char text[8192];
+    aems_error_format(e, text, sizeof text);
+    return text;
+}
+
+
 static void assert_rel(double got, double want, double rel)
 {
     if (!(fabs(got - want) <= rel * fabs(want)))
@@ -254,7 +263,7 @@ static void test_mass_excess(void **state)
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_OK);
     aems_fe_mass_balance b;
     assert_int_equal(aems_fe_mass_balance_compute(m, &b, &err), AEMS_EDESIGN);
-    assert_non_null(strstr(err.message, "engine lumped mass"));
+    assert_non_null(strstr(errtext(&err), "engine lumped mass"));
     aems_mesh_free(m);
 }
 
@@ -268,24 +277,24 @@ static void test_design_layout_mismatch(void **state)
     aems_fe_input_default(&in);
     assert_int_equal(aems_layout_builtin("front-half-mirrored", &l, &err), AEMS_OK);
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EDESIGN); /* count 1 vs 2 */
-    assert_non_null(strstr(err.message, "count n = 1"));
+    assert_non_null(strstr(errtext(&err), "count n = 1"));
     assert_int_equal(aems_layout_builtin("front-half", &l, &err), AEMS_OK);
     in.member[3].region = 1; /* k2pp moved to region 1 */
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EDESIGN);
-    assert_non_null(strstr(err.message, "k2pp"));
+    assert_non_null(strstr(errtext(&err), "k2pp"));
     aems_fe_input_default(&in);
     in.element_size_m = 1e-4; /* 0.1 mm on 0.5 m x 0.5 m tubes: about 4.4e8 shells */
     for (int i = 0; i < 4; i++)
         in.member[i].b_m = in.member[i].h_m = 0.5;
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
-    assert_non_null(strstr(err.message, "larger element size"));
+    assert_non_null(strstr(errtext(&err), "larger element size"));
     in.element_size_m = 1e-5;
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
-    assert_non_null(strstr(err.message, "element_size_m"));
+    assert_non_null(strstr(errtext(&err), "element_size_m"));
     aems_fe_input_default(&in);
     in.member[0].t_m = 0.05; /* thicker than half the section */
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
-    assert_non_null(strstr(err.message, "k1p"));
+    assert_non_null(strstr(errtext(&err), "k1p"));
 }
 
 static int parse(const char *xml, aems_layout *l, aems_error *err)
@@ -306,16 +315,16 @@ static void test_layout_xml(void **state)
     assert_true(isnan(l.engine_cg_m[0]));
     assert_int_equal(parse("<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e \"boom\">]>\n"
                            "<aems-layout name=\"&e;\"/>", &l, &err), AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "DOCTYPE"));
+    assert_non_null(strstr(errtext(&err), "DOCTYPE"));
     assert_int_equal(parse("<aems-layout name=\"a\">\n<tube name=\"t\" y=\"0\" z=\"x\"/>\n"
                            "</aems-layout>", &l, &err), AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "t.xml:2"));
+    assert_non_null(strstr(errtext(&err), "t.xml:2"));
     assert_int_equal(parse("<aems-layout name=\"a\">\n\n<tube name=\"t\" y=\"0\" z=\"0\" "
                            "colour=\"red\"/></aems-layout>", &l, &err), AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "t.xml:3: error: <tube>: unknown attribute colour"));
+    assert_non_null(strstr(errtext(&err), "t.xml:3: error: <tube>: unknown attribute colour"));
     assert_int_equal(parse("<aems-layout name=\"a\">\n<tube>\n</aems-layout>", &l, &err),
                      AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "t.xml:3"));
+    assert_non_null(strstr(errtext(&err), "t.xml:3"));
     /* the consistency checks name the file and the line of the element too */
     static const struct {
         const char *xml, *want;
@@ -335,7 +344,7 @@ static void test_layout_xml(void **state)
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         assert_int_equal(parse(bad[i].xml, &l, &err), AEMS_EPARSE);
-        if (!strstr(err.message, bad[i].want))
+        if (!strstr(errtext(&err), bad[i].want))
             fail_msg("layout %zu: got \"%s\", want \"%s\"", i, err.message, bad[i].want);
     }
     assert_int_equal(aems_layout_builtin("nope", &l, &err), AEMS_ENOTFOUND);
@@ -372,7 +381,7 @@ static void test_units(void **state)
     assert_int_equal(aems_units_parse("mm-s-tonne-N-MPa", &s, &err), AEMS_OK);
     assert_int_equal(s, AEMS_UNITS_MM_S_TONNE);
     assert_int_equal(aems_units_parse("furlong", &s, &err), AEMS_EINVAL);
-    assert_non_null(strstr(err.message, "furlong"));
+    assert_non_null(strstr(errtext(&err), "furlong"));
 }
 
 int main(void)

@@ -17,6 +17,15 @@
 #include "aems/template.h"
 #include "fe_testutil.h"
 
+/* err as the one line aems prints ("FILE:LINE: error: MESSAGE" when it names a file) */
+static const char *errtext(const aems_error *e)
+{
+    static char text[8192];
+    aems_error_format(e, text, sizeof text);
+    return text;
+}
+
+
 static int blk(FILE *out, void *user, aems_error *err)
 {
     (void)err;
@@ -68,11 +77,11 @@ static void test_unknown_and_malformed(void **state)
     char *out = render("$ one\n$ two\n{{a}} {{endtim}}\n", v, &rc, &err);
     assert_int_equal(rc, AEMS_ENOTFOUND);
     assert_string_equal(out, ""); /* checked before anything is written */
-    assert_non_null(strstr(err.message, "mem.k:3: error: unknown placeholder {{endtim}}"));
+    assert_non_null(strstr(errtext(&err), "mem.k:3: error: unknown placeholder {{endtim}}"));
     free(out);
     out = render("x\n{{a\n", v, &rc, &err);
     assert_int_equal(rc, AEMS_EPARSE);
-    assert_non_null(strstr(err.message, "mem.k:2: error: malformed placeholder"));
+    assert_non_null(strstr(errtext(&err), "mem.k:2: error: malformed placeholder"));
     free(out);
     out = render("{{}}", v, &rc, &err);
     assert_int_equal(rc, AEMS_EPARSE);
@@ -86,10 +95,10 @@ static void test_missing_template(void **state)
     aems_template t;
     aems_error err;
     assert_int_equal(aems_template_load(NULL, "lsdyna/nope.k", &t, &err), AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "templates/lsdyna/nope.k: error: "));
+    assert_non_null(strstr(errtext(&err), "templates/lsdyna/nope.k: error: "));
     assert_int_equal(aems_template_load("/nonexistent-dir", "lsdyna/main.k", &t, &err),
                      AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "/nonexistent-dir/lsdyna/main.k: error: "));
+    assert_non_null(strstr(errtext(&err), "/nonexistent-dir/lsdyna/main.k: error: "));
     assert_int_equal(aems_template_load(NULL, "lsdyna/main.k", &t, &err), AEMS_OK);
     assert_non_null(strstr(t.text, "*CONTROL_TERMINATION"));
     aems_template_release(&t);
@@ -128,7 +137,7 @@ static void test_templates_dir(void **state)
     memcpy(typo, "{{t_edn}}", 9);
     assert_int_equal(fe_test_write(path, edited), 0);
     assert_int_equal(aems_export_lsdyna(m, deck, &o, &err), AEMS_ENOTFOUND);
-    assert_non_null(strstr(err.message, "lsdyna/main.k:13: error: unknown placeholder {{t_edn}}"));
+    assert_non_null(strstr(errtext(&err), "lsdyna/main.k:13: error: unknown placeholder {{t_edn}}"));
     assert_null(fe_test_slurp(deck, NULL));
     free(edited);
     aems_template_release(&t);

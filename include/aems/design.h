@@ -167,6 +167,7 @@ void aems_design_default(aems_design *d);
 /* One error found in a design file. */
 typedef struct aems_design_diag {
     int line;                      /* 1-based line, 0 if unknown */
+    char subject[AEMS_ERROR_SUBJECT_MAX]; /* the element it is about, "" if unknown */
     char message[512];             /* names the element and attribute */
 } aems_design_diag;
 
@@ -181,8 +182,8 @@ typedef struct aems_design_diags {
  * Parsing is safe for untrusted input: no network, no entity substitution, no DTD loading,
  * no XInclude; a DOCTYPE is rejected; files larger than AEMS_DESIGN_FILE_MAX are rejected.
  * On failure returns AEMS_EPARSE (or AEMS_EIO when the file cannot be read), *d is left
- * unspecified, every error is in diags (nullable) and err (nullable) holds the first as
- * "FILE:LINE: error: MESSAGE". */
+ * unspecified, every error is in diags (nullable) and err (nullable) holds the first: its
+ * message, file, line and element (aems_error_print renders "FILE:LINE: error: MESSAGE"). */
 #define AEMS_DESIGN_FILE_MAX (4u << 20)
 int aems_design_load_file(const char *path, aems_design *d, aems_design_diags *diags,
                           aems_error *err);
@@ -191,7 +192,8 @@ int aems_design_load_file(const char *path, aems_design *d, aems_design_diags *d
 int aems_design_load_memory(const char *name, const char *data, size_t len, aems_design *d,
                             aems_design_diags *diags, aems_error *err);
 
-/* Write every error of diags to `out` as "FILE:LINE: error: MESSAGE" lines. */
+/* Write every error of diags to `out` as "FILE:LINE: error: MESSAGE" lines
+ * (aems_error_print_parts: control characters of FILE escaped). */
 void aems_design_diags_print(const aems_design_diags *diags, const char *file, FILE *out);
 
 /* Check a design as a whole (the loader calls it; so may code that builds one by hand):

@@ -6,6 +6,9 @@
 #ifndef AEMS_ERROR_H
 #define AEMS_ERROR_H
 
+#include <stddef.h>
+#include <stdio.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -22,19 +25,64 @@ typedef enum aems_status {
 } aems_status;
 
 #define AEMS_ERROR_MSG_MAX 1024
+#define AEMS_ERROR_FILE_MAX 4096   /* PATH_MAX of Linux */
+#define AEMS_ERROR_SUBJECT_MAX 64  /* AEMS_DESIGN_NAME_MAX: an element, member or field name */
 
+/* What the subject of an error names. */
+typedef enum aems_error_subject_kind {
+    AEMS_SUBJECT_NONE = 0,
+    AEMS_SUBJECT_ELEMENT = 1,      /* an element of a design or layout file ("m1", "member") */
+    AEMS_SUBJECT_MEMBER = 2        /* an energy-absorbing member, by its name ("k1p") */
+} aems_error_subject_kind;
+
+/* An error as data: the message alone, and where it points as fields. A caller never parses
+ * the message for them; aems_error_format renders "FILE:LINE: error: MESSAGE" from them. */
 typedef struct aems_error {
     int code;                          /* the aems_status returned with it */
-    char message[AEMS_ERROR_MSG_MAX];  /* one line, no trailing newline */
+    char message[AEMS_ERROR_MSG_MAX];  /* one line, no trailing newline, no FILE:LINE prefix */
+    char file[AEMS_ERROR_FILE_MAX];    /* the input file it is about, "" if none */
+    int line;                          /* 1-based line in file, 0 if unknown */
+    int subject_kind;                  /* aems_error_subject_kind */
+    char subject[AEMS_ERROR_SUBJECT_MAX]; /* element or member name, "" if none */
+    char field[AEMS_ERROR_SUBJECT_MAX];   /* attribute or field of the subject, "" if unknown */
 } aems_error;
 
-/* Clear an error record (code AEMS_OK, empty message). NULL is allowed. */
+/* Clear an error record (code AEMS_OK, empty message, no file, line or subject). NULL is
+ * allowed. */
 void aems_error_clear(aems_error *err);
 
-/* Fill err (if non-NULL) with code and a printf-style message; returns code so that callers
- * can write `return aems_error_set(err, AEMS_EINVAL, "...")`. */
+/* Fill err (if non-NULL) with code and a printf-style message, clearing file, line and
+ * subject; returns code so that callers can write `return aems_error_set(err, AEMS_EINVAL,
+ * "...")`. */
 int aems_error_set(aems_error *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* aems_error_set, then point err at FILE:LINE (line 0: the file as a whole). */
+int aems_error_at(aems_error *err, int code, const char *file, long line, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+
+/* Point err (if non-NULL) at FILE:LINE (file NULL keeps the file; line 0 = unknown). */
+void aems_error_locate(aems_error *err, const char *file, int line);
+
+/* Name what err is about (kind aems_error_subject_kind; subject and field nullable). */
+void aems_error_set_subject(aems_error *err, int kind, const char *subject, const char *field);
+
+/* The one rendering of an error, as one printable line without a newline:
+ *   "FILE:LINE: error: MESSAGE"   file and line known
+ *   "FILE: error: MESSAGE"        file known, line not
+ *   "MESSAGE"                     neither (the caller says which command or stage)
+ * Control characters in FILE and MESSAGE are escaped (a newline as \n, ESC as \x1b), so a
+ * file name can neither split the line nor reach the terminal. Writes at most size bytes
+ * with a NUL (size > 0) and returns the length of the whole line. */
+size_t aems_error_format(const aems_error *err, char *buf, size_t size);
+
+/* The same from the parts (file nullable), for lists of diagnostics of one file. */
+size_t aems_error_format_parts(const char *file, int line, const char *message, char *buf,
+                               size_t size);
+
+/* Write aems_error_format's line and a newline to out; returns 0 or -1 on a write error. */
+int aems_error_print(FILE *out, const aems_error *err);
+int aems_error_print_parts(FILE *out, const char *file, int line, const char *message);
 
 /* A short constant name for a status code ("invalid input", "solver failure", ...). */
 const char *aems_status_name(int code);

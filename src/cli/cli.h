@@ -6,6 +6,8 @@
 
 #include <cjson/cJSON.h>
 
+#include "aems/error.h"
+
 enum { AEMS_EXIT_OK = 0, AEMS_EXIT_VERDICT = 1, AEMS_EXIT_INPUT = 2, AEMS_EXIT_INTERNAL = 3 };
 
 int aems_cli_lms(int argc, char **argv);
@@ -29,6 +31,10 @@ int cli_parse_long(const char *opt, const char *val, long lo, long hi, long *out
 /* Parse an integration method, "adams", "bdf" or "taylor" (aems_lms_method_name), for
  * option `opt`, printing a message on failure. */
 int cli_parse_method(const char *opt, const char *val, int *method);
+
+/* err as one line (aems_error_format: "FILE:LINE: error: MESSAGE" when it names a file, the
+ * message alone otherwise), in a buffer reused by the next call. */
+const char *cli_error_text(const aems_error *err);
 
 /* Print a cJSON tree to stdout (formatted, newline-terminated) and delete it. Returns 0, or
  * -1 if the tree is NULL or printing failed. */

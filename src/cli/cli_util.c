@@ -45,6 +45,13 @@ int cli_parse_long(const char *opt, const char *val, long lo, long hi, long *out
     return 0;
 }
 
+const char *cli_error_text(const aems_error *err)
+{
+    static char text[AEMS_ERROR_FILE_MAX + 2 * AEMS_ERROR_MSG_MAX];
+    aems_error_format(err, text, sizeof text);
+    return text;
+}
+
 int cli_print_json(cJSON *root)
 {
     if (!root)
@@ -76,7 +83,7 @@ int cli_load_design(const char *path, aems_design *design)
     if (diags.n)
         aems_design_diags_print(&diags, path, stderr);
     else
-        fprintf(stderr, "%s\n", err.message);
+        aems_error_print(stderr, &err);
     return -1;
 }
 

@@ -320,19 +320,12 @@ static int apply_option(int argc, char **argv, int *i, aems_lms_case *c, aems_co
     return 0;
 }
 
-/* The <member> line of the member a column-design message names ("member k1p: ..."), or 0. */
-static int member_line(const aems_design *d, const char *msg)
+/* Point a column-design error about a member (its subject) at the member's <member> line. */
+static void locate_member(const aems_design *d, const char *file, aems_error *e)
 {
-    const char *p = strstr(msg, "member ");
-    if (!p)
-        return 0;
-    p += 7;
-    size_t n = strcspn(p, ": ");
-    for (size_t i = 0; i < d->columns.n_members; i++)
-        if (strlen(d->columns.members[i].name) == n &&
-            strncmp(d->columns.members[i].name, p, n) == 0)
-            return d->columns.members[i].line;
-    return 0;
+    for (size_t i = 0; e->subject_kind == AEMS_SUBJECT_MEMBER && i < d->columns.n_members; i++)
+        if (d->columns.members[i].line > 0 && !strcmp(d->columns.members[i].name, e->subject))
+            aems_error_locate(e, file, d->columns.members[i].line);
 }
 
 int aems_cli_design(int argc, char **argv)
@@ -363,7 +356,7 @@ int aems_cli_design(int argc, char **argv)
             if (diags.n)
                 aems_design_diags_print(&diags, file, stderr);
             else
-                fprintf(stderr, "aems design: %s\n", err.message);
+                aems_error_print(stderr, &err);
             return rc == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
         }
         if (from_design(&d, file, &c, &in))
@@ -409,9 +402,10 @@ int aems_cli_design(int argc, char **argv)
         /* AEMS_EDESIGN: the design exists but cannot pass (a slender member beyond
          * 2π√(CE/Sy)): the verdict fails, exit 1 as in aems run; anything else (a section
          * that cannot carry its load, AEMS_EINVAL) is unusable input, exit 2 */
-        int line = file ? member_line(&d, err.message) : 0;
-        if (line > 0)
-            fprintf(stderr, "%s:%d: error: %s\n", file, line, err.message);
+        if (file)
+            locate_member(&d, file, &err);
+        if (err.line > 0)
+            aems_error_print(stderr, &err);
         else
             fprintf(stderr, "aems design: %s%s\n", rc == AEMS_EDESIGN ? "verdict FAIL: " : "",
                     err.message);

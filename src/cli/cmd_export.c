@@ -166,8 +166,8 @@ int aems_cli_export(int argc, char **argv)
     aems_error_clear(&err);
     aems_layout layout;
     if (load_layout(layout_arg, &layout, &err)) {
-        if (strstr(err.message, ": error: ")) /* FILE:LINE: error: (the layout file), as is */
-            fprintf(stderr, "%s\n", err.message);
+        if (err.file[0]) /* FILE:LINE: error: (the layout file) */
+            aems_error_print(stderr, &err);
         else
             fprintf(stderr, "aems export: --layout: %s\n", err.message);
         return AEMS_EXIT_INPUT;
@@ -245,8 +245,8 @@ int aems_cli_export(int argc, char **argv)
                "(structure %.6g kg)\n", aems_mesh_node_count(mesh), aems_mesh_element_count(mesh),
                aems_mesh_part_count(mesh), mb.total_kg, mb.lms_m1_kg, mb.lms_m2_kg,
                mb.structure_kg);
-    else if (strstr(err.message, ": error: "))
-        fprintf(stderr, "%s\n", err.message); /* FILE:LINE: error: (a template), as is */
+    else if (err.file[0])
+        aems_error_print(stderr, &err); /* FILE:LINE: error: (a template) */
     else
         fprintf(stderr, "aems export: %s\n", err.message);
     free(path);

@@ -65,18 +65,17 @@ int aems_cli_run(int argc, char **argv)
     int rc = aems_pipeline_compute(&design, &res, &err);
     if (rc == AEMS_EDESIGN) {
         /* the design cannot be realised: name the member's line; nothing is written */
-        if (res.error_line > 0)
-            fprintf(stderr, "%s:%d: error: %s\n", design.source, res.error_line, err.message);
-        else
-            fprintf(stderr, "%s: error: %s\n", design.source, err.message);
+        if (!err.file[0])
+            aems_error_locate(&err, design.source, 0);
+        aems_error_print(stderr, &err);
         fprintf(stderr, "aems run: the design cannot be realised; nothing in %s was changed\n",
                 outdir);
         aems_pipeline_result_free(&res);
         return AEMS_EXIT_VERDICT;
     }
-    if (rc == AEMS_EINVAL && res.error_line > 0) {
+    if (rc == AEMS_EINVAL && err.line > 0) {
         /* unusable input at a member (a section that cannot carry its load): exit 2 */
-        fprintf(stderr, "%s:%d: error: %s\n", design.source, res.error_line, err.message);
+        aems_error_print(stderr, &err);
         fprintf(stderr, "aems run: the design is unusable; nothing in %s was changed\n",
                 outdir);
         aems_pipeline_result_free(&res);
@@ -96,9 +95,12 @@ int aems_cli_run(int argc, char **argv)
     rc = aems_pipeline_write(&res, outdir, &files, &err);
     if (rc != AEMS_OK) {
         if (strstr(err.message, AEMS_OUTSET_MIXED))
-            fprintf(stderr, "aems run: %s\n", err.message);
+            fprintf(stderr, "aems run: %s
+", cli_error_text(&err));
         else
-            fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", err.message, outdir);
+            fprintf(stderr, "aems run: %s (nothing in %s was changed)
+", cli_error_text(&err),
+                    outdir);
         aems_pipeline_result_free(&res);
         return rc == AEMS_EIO ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
     }

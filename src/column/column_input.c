@@ -223,8 +223,12 @@ int aems_column_input_check(const aems_column_input *in, aems_error *err)
         return aems_error_set(err, AEMS_EINVAL, "%zu members: need 1 to %d", in->n_members,
                               AEMS_COLUMN_MAX_MEMBERS);
     for (size_t i = 0; i < in->n_members; i++)
-        if ((rc = check_member(in, i, err)))
+        if ((rc = check_member(in, i, err))) {
+            const char *name = in->members[i].name;
+            if (memchr(name, '\0', sizeof in->members[i].name) && name[0])
+                aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, name, NULL);
             return rc;
+        }
     for (int region = 1; region <= 2; region++)
         if ((rc = check_shares(in, region, err)))
             return rc;

@@ -167,8 +167,10 @@ int aems_column_design(const aems_column_input *in, aems_column_result *out, aem
     for (size_t i = 0; i < in->n_members; i++) {
         const aems_member_input *m = &in->members[i];
         double share = m->share > 0.0 ? m->share : 1.0 / n_region[m->region - 1];
-        if ((rc = design_member(in, i, share, &out->members[i], err)))
+        if ((rc = design_member(in, i, share, &out->members[i], err))) {
+            aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, m->name, NULL);
             goto fail;
+        }
     }
     out->n_members = in->n_members;
     out->section = in->section;
@@ -195,11 +197,13 @@ int aems_column_verdict(const aems_column_result *r, aems_error *err)
             continue;
         double lr = fmax(m->slenderness, m->slenderness_snapped);
         double radius = fmin(m->radius_m, m->radius_snapped_m);
-        return aems_error_set(err, AEMS_EDESIGN,
-                              "member %s: slenderness l/ε = %.4g exceeds the limit l/ε1 = "
-                              "%.6g (eq. 23): the column would buckle globally; shorten l to "
-                              "at most %.4g m or enlarge b, h",
-                              m->name, lr, m->slenderness_limit, m->slenderness_limit * radius);
+        aems_error_set(err, AEMS_EDESIGN,
+                       "member %s: slenderness l/ε = %.4g exceeds the limit l/ε1 = "
+                       "%.6g (eq. 23): the column would buckle globally; shorten l to "
+                       "at most %.4g m or enlarge b, h",
+                       m->name, lr, m->slenderness_limit, m->slenderness_limit * radius);
+        aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, m->name, "l");
+        return AEMS_EDESIGN;
     }
     const aems_matching_result *mt = &r->matching;
     if (!mt->pass) {

@@ -22,6 +22,7 @@
 #include "design_internal.h"
 #include "design_units.h"
 #include "embedded.h"
+#include "utf8.h"
 
 #define SCHEMA_PATH "schema/aems-design.xsd"
 
@@ -78,12 +79,8 @@ static void one_line(char *s)
     unsigned char *p = (unsigned char *)s;
     while (*p) {
         unsigned c = *p;
-        size_t len = c < 0x80 ? 1 : (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3
-                   : (c & 0xF8) == 0xF0 ? 4 : 0;
-        int ok = len > 0 && !(len == 2 && c < 0xC2) && !(len == 4 && c > 0xF4);
-        for (size_t k = 1; ok && k < len; k++)
-            ok = (p[k] & 0xC0) == 0x80;
-        if (!ok) {
+        size_t len = aems_utf8_len(p);
+        if (!len) {
             *p++ = '?';
             continue;
         }
@@ -99,9 +96,8 @@ static void one_line(char *s)
         s[--n] = '\0';
 }
 
-/* Record one error (line 0: unknown). */
-static void diag(loader *L, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void diag(loader *L, int line, const char *fmt, ...)
+/* Record one error (line 0: unknown) about subject (an element name, nullable). */
+static void vdiag(loader *L, int line, const char *subject, const char *fmt, va_list ap)
 {
     L->n_errors++;
     aems_design_diags *d = L->diags;
@@ -110,11 +106,39 @@ static void diag(loader *L, int line, const char *fmt, ...)
         return;
     aems_design_diag *it = &d->items[d->n++];
     it->line = line;
+    snprintf(it->subject, sizeof it->subject, "%s", subject ? subject : "");
+    vsnprintf(it->message, sizeof it->message, fmt, ap);
+    one_line(it->message);
+}
+
+static void diag(loader *L, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void diag(loader *L, int line, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(it->message, sizeof it->message, fmt, ap);
+    vdiag(L, line, NULL, fmt, ap);
     va_end(ap);
-    one_line(it->message);
+}
+
+static void diag_fixed(loader *L, int line, const char *subject, const char *msg)
+{
+    diag(L, line, "%s", msg);
+    if (L->diags->n && L->diags->n == L->diags->n_total)
+        snprintf(L->diags->items[L->diags->n - 1].subject,
+                 sizeof L->diags->items[L->diags->n - 1].subject, "%s", subject ? subject : "");
+}
+
+static int line_of(const xmlNode *n);
+
+/* Record one error at element n (its line and name; n nullable). */
+static void diag_el(loader *L, const xmlNode *n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void diag_el(loader *L, const xmlNode *n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vdiag(L, line_of(n), n ? (const char *)n->name : NULL, fmt, ap);
+    va_end(ap);
 }
 
 /* libxml2's messages end in a newline and name the number pattern in full; make them one
@@ -140,7 +164,15 @@ static void diag_xml(loader *L, const xmlError *e)
     int line = e->line;
     if (line <= 0 && L->ctxt && L->ctxt->input)
         line = L->ctxt->input->line; /* encoding errors (I18N, IO) carry no line */
-    diag(L, line, "%s", msg);
+    const xmlNode *el = e->node;
+    if (el && el->type == XML_ATTRIBUTE_NODE)
+        el = el->parent;
+    if (el && el->type != XML_ELEMENT_NODE)
+        el = NULL;
+    /* the error's line is the node's 16-bit line field (65535 past it): ask the node */
+    if (el && line >= 65535)
+        line = line_of(el);
+    diag_fixed(L, line, el ? (const char *)el->name : NULL, msg);
 }
 
 static void on_xml_error(void *ctx, xmlErrorPtr e)
@@ -198,7 +230,7 @@ static xmlNodePtr child(xmlNodePtr parent, const char *name)
     return NULL;
 }
 
-static int line_of(xmlNodePtr n)
+static int line_of(const xmlNode *n)
 {
     return n ? (int)xmlGetLineNo(n) : 0;
 }
@@ -299,10 +331,10 @@ static int unit_of(loader *L, xmlNodePtr n, aems_dim dim, unit_ref *u)
     if (aems_unit_factor(dim, u->unit) != 0.0)
         return 1;
     if (has)
-        diag(L, line_of(n), "element '%s', attribute 'unit': unknown %s unit '%s' (known: %s)",
+        diag_el(L, n, "element '%s', attribute 'unit': unknown %s unit '%s' (known: %s)",
              (const char *)n->name, aems_dim_name(dim), u->buf, aems_dim_units_list(dim));
     else
-        diag(L, line_of(n), "element '%s': a %s needs a unit attribute (%s)",
+        diag_el(L, n, "element '%s': a %s needs a unit attribute (%s)",
              (const char *)n->name, aems_dim_name(dim), aems_dim_units_list(dim));
     return 0;
 }
@@ -329,7 +361,7 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
     text_of(n, text, sizeof text);
     double v;
     if (!parse_number(text, &v)) {
-        diag(L, line_of(n), "element '%s': '%s' is not a finite number", name, text);
+        diag_el(L, n, "element '%s': '%s' is not a finite number", name, text);
         return -1;
     }
     unit_ref u;
@@ -337,7 +369,7 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
         return -1;
     double si = si_of(dim, &u, v);
     if (!isfinite(si) || !in_range(si, range)) {
-        diag(L, line_of(n), "element '%s': %s%s%s %s", name, text, u.unit ? " " : "",
+        diag_el(L, n, "element '%s': %s%s%s %s", name, text, u.unit ? " " : "",
              u.unit ? u.unit : "", range_text(range));
         return -1;
     }
@@ -352,7 +384,7 @@ static void need_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim di
     if (get_qty(L, parent, name, dim, range, out) == 0) {
         *out = NAN;
         if (parent && !is_bad(L, parent)) /* else the schema reported the missing child */
-            diag(L, line_of(parent), "element '%s': element '%s' is missing",
+            diag_el(L, parent, "element '%s': element '%s' is missing",
                  (const char *)parent->name, name);
     }
 }
@@ -497,7 +529,7 @@ static void read_spring(loader *L, xmlNodePtr springs, const char *name, aems_sp
     xmlNodePtr k = child(springs, name);
     if (!k) {
         if (!is_bad(L, springs))
-            diag(L, line_of(springs), "element 'springs': element '%s' is missing", name);
+            diag_el(L, springs, "element 'springs': element '%s' is missing", name);
         s->lc_m = NAN;
         return;
     }
@@ -506,7 +538,7 @@ static void read_spring(loader *L, xmlNodePtr springs, const char *name, aems_sp
     need_qty(L, k, "q", AEMS_DIM_RATIO, R_OPEN01, &s->q);
     need_qty(L, k, "s", AEMS_DIM_RATIO, R_GT1, &s->s);
     if (s->p > 0.0 && s->q > 0.0 && !(s->p < s->q)) {
-        diag(L, line_of(child(k, "q")), "element '%s', element 'q': q = %g must be greater "
+        diag_el(L, child(k, "q"), "element '%s', element 'q': q = %g must be greater "
              "than p = %g (the softening zone ends after the elastic zone)", name, s->q, s->p);
         s->q = NAN; /* reported: the whole-case check skips it */
     }
@@ -529,12 +561,12 @@ static void read_energy_sweep(loader *L, xmlNodePtr root, aems_design *d)
     double *value[2] = {&d->lms.r, &d->lms.gamma};
     for (int i = 0; i < 2; i++) {
         if (axes[i]->swept && given[i] == 1)
-            diag(L, line_of(child(energy, names[i])), "element 'energy', element '%s': %s is "
+            diag_el(L, child(energy, names[i]), "element 'energy', element '%s': %s is "
                  "also swept in <sweep>: give one or the other", names[i], names[i]);
         else if (!axes[i]->swept && given[i] == 0 && !child(sweep, names[i])) {
             *value[i] = NAN;
             if (!is_bad(L, energy ? energy : root))
-                diag(L, line_of(energy ? energy : root), "element '%s': %s is missing: give "
+                diag_el(L, energy ? energy : root, "element '%s': %s is missing: give "
                      "<energy><%s> or a range in <sweep><%s>", energy ? "energy" : "aems-design",
                      names[i], names[i], names[i]);
         }
@@ -548,7 +580,7 @@ static void read_energy_sweep(loader *L, xmlNodePtr root, aems_design *d)
         text_of(th, t, sizeof t);
         double v;
         if (!parse_number(t, &v) || v < 0 || v > 256 || v != floor(v))
-            diag(L, line_of(th), "element 'threads': '%s' must be a whole number in [0, 256]", t);
+            diag_el(L, th, "element 'threads': '%s' must be a whole number in [0, 256]", t);
         else
             s->threads = (int)v;
     }
@@ -581,7 +613,7 @@ static void read_member(loader *L, xmlNodePtr n, aems_design *d, int *share_give
     aems_design_columns *c = &d->columns;
     if (c->n_members >= AEMS_DESIGN_MAX_MEMBERS) {
         if (!is_bad(L, n->parent)) /* else the schema refused the extra <member> already */
-            diag(L, line_of(n), "element 'member': more than %d members",
+            diag_el(L, n, "element 'member': more than %d members",
                  AEMS_DESIGN_MAX_MEMBERS);
         L->members_dropped |= 1;
         return;
@@ -621,7 +653,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
     xmlNodePtr cols = child(root, "columns");
     if (!cols) {
         if (!is_bad(L, root))
-            diag(L, line_of(root), "element 'aems-design': element 'columns' is missing");
+            diag_el(L, root, "element 'aems-design': element 'columns' is missing");
         L->members_dropped = 1;
         return;
     }
@@ -638,15 +670,15 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
         get_qty(L, mat, "density", AEMS_DIM_DENSITY, R_POS, &c->material.density_kg_per_m3);
         if (c->material.su_Pa > 0.0 && c->material.sy_Pa > 0.0 &&
             c->material.su_Pa < c->material.sy_Pa)
-            diag(L, line_of(child(mat, "ultimate")), "element 'ultimate': %g MPa is below the "
+            diag_el(L, child(mat, "ultimate"), "element 'ultimate': %g MPa is below the "
                  "yield strength %g MPa", c->material.su_Pa / 1e6, c->material.sy_Pa / 1e6);
         if (c->material.sy_Pa > 0.0 && c->material.e_Pa > 0.0 &&
             c->material.sy_Pa >= c->material.e_Pa)
-            diag(L, line_of(child(mat, "yield")), "element 'yield': %g MPa is not below the "
+            diag_el(L, child(mat, "yield"), "element 'yield': %g MPa is not below the "
                  "modulus %g MPa (check the units)", c->material.sy_Pa / 1e6,
                  c->material.e_Pa / 1e6);
     } else if (!is_bad(L, cols)) {
-        diag(L, line_of(cols), "element 'columns': element 'material' is missing");
+        diag_el(L, cols, "element 'columns': element 'material' is missing");
     }
     char t[32] = "";
     get_name(cols, "section", t, sizeof t);
@@ -675,7 +707,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
             int k = unit_ok ? parse_list(buf, AEMS_DIM_LENGTH, &u, c->gauge.list_m,
                                          AEMS_DESIGN_MAX_GAUGES) : 0;
             if (unit_ok && k <= 0) {
-                diag(L, line_of(list), "element 'list': need 1 to %d finite thicknesses",
+                diag_el(L, list, "element 'list': need 1 to %d finite thicknesses",
                      AEMS_DESIGN_MAX_GAUGES);
             } else if (k > 0) {
                 c->gauge.mode = AEMS_GAUGE_LIST;
@@ -683,7 +715,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
                 for (int i = 0; i < k; i++)
                     if (!(c->gauge.list_m[i] > 0.0) ||
                         (i > 0 && !(c->gauge.list_m[i] > c->gauge.list_m[i - 1]))) {
-                        diag(L, line_of(list), "element 'list': thickness %d (%s) must be > 0 "
+                        diag_el(L, list, "element 'list': thickness %d (%s) must be > 0 "
                              "and greater than the one before: give them in ascending order",
                              i + 1, buf);
                         break;
@@ -734,12 +766,12 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
     aems_layout layout;
     xmlNodePtr ln = child(ex, "layout");
     if (ln && !is_bad(L, ln) && aems_layout_builtin(e->layout, &layout, &le) != AEMS_OK)
-        diag(L, line_of(ln), "element 'layout': no built-in layout '%s' (front-half, "
+        diag_el(L, ln, "element 'layout': no built-in layout '%s' (front-half, "
              "front-half-mirrored, single-column)", e->layout);
     aems_unit_system us;
     xmlNodePtr un = child(ex, "units");
     if (un && !is_bad(L, un) && strcmp(e->units, "default") != 0 && aems_units_parse(e->units, &us, &le) != AEMS_OK)
-        diag(L, line_of(un), "element 'units': %s (or default)", le.message);
+        diag_el(L, un, "element 'units': %s (or default)", le.message);
     xmlNodePtr f = child(ex, "formats");
     if (f && !is_bad(L, f)) {
         char buf[256];
@@ -751,7 +783,7 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
             else if (!strcmp(tok, "calculix")) bits |= AEMS_FORMAT_CALCULIX;
             else if (!strcmp(tok, "vtu")) bits |= AEMS_FORMAT_VTU;
             else if (!strcmp(tok, "all")) bits |= AEMS_FORMAT_ALL;
-            else diag(L, line_of(f), "element 'formats': unknown format '%s' (lsdyna, abaqus, "
+            else diag_el(L, f, "element 'formats': unknown format '%s' (lsdyna, abaqus, "
                       "calculix, vtu, all)", tok);
         }
         e->formats = bits;
@@ -760,7 +792,7 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
         e->element_size_m < ELEMENT_SIZE_MIN_M) {
         char q[160];
         qty_text(child(ex, "element-size"), q, sizeof q);
-        diag(L, line_of(child(ex, "element-size")), "element 'element-size': %s must be at "
+        diag_el(L, child(ex, "element-size"), "element 'element-size': %s must be at "
              "least 0.1 mm (a smaller shell would give a mesh of billions of elements)", q);
         e->element_size_m = NAN;
     }
@@ -773,14 +805,14 @@ static void read_design(loader *L, xmlNodePtr root, aems_design *d)
     get_name(root, "title", d->title, sizeof d->title);
     xmlNodePtr veh = child(root, "vehicle");
     if (!veh && !is_bad(L, root))
-        diag(L, line_of(root), "element 'aems-design': element 'vehicle' is missing");
+        diag_el(L, root, "element 'aems-design': element 'vehicle' is missing");
     need_qty(L, veh, "m1", AEMS_DIM_MASS, R_POS, &d->lms.m1_kg);
     need_qty(L, veh, "rho", AEMS_DIM_RATIO, R_POS, &d->lms.rho);
     need_qty(L, veh, "v0", AEMS_DIM_SPEED, R_POS, &d->lms.v0_m_per_s);
     xmlNodePtr springs = child(root, "springs");
     if (!springs) {
         if (!is_bad(L, root))
-            diag(L, line_of(root), "element 'aems-design': element 'springs' is missing");
+            diag_el(L, root, "element 'aems-design': element 'springs' is missing");
         for (int k = 0; k < 2; k++)
             d->lms.spring[k].lc_m = NAN;
     } else {
@@ -815,7 +847,7 @@ static void check_sizes(loader *L, xmlNodePtr root, const aems_design *d)
     char q[160];
     if (isfinite(t_end) && t_end / A1_DT_S > HISTORY_MAX_SAMPLES) {
         qty_text(te, q, sizeof q);
-        diag(L, line_of(te ? te : root), "element 't-end': %s gives %.3g samples of the 10 kHz "
+        diag_el(L, te ? te : root, "element 't-end': %s gives %.3g samples of the 10 kHz "
              "deceleration record (and %.3g of the history), more than the %.0e a history may "
              "hold: give at most %g s (a crash lasts about 0.1 s)", te ? q : "the default",
              t_end / A1_DT_S, isfinite(dt) ? t_end / dt : NAN, HISTORY_MAX_SAMPLES,
@@ -823,7 +855,7 @@ static void check_sizes(loader *L, xmlNodePtr root, const aems_design *d)
     } else if (isfinite(t_end) && isfinite(dt) && t_end / dt > HISTORY_MAX_SAMPLES) {
         xmlNodePtr at = hi ? hi : te ? te : root;
         qty_text(at, q, sizeof q);
-        diag(L, line_of(at), "element '%s': %s gives %.3g samples over t-end = %g s, more than "
+        diag_el(L, at, "element '%s': %s gives %.3g samples over t-end = %g s, more than "
              "the %.0e a history may hold: give a history-interval of at least %g s",
              hi ? "history-interval" : "t-end", q, t_end / dt, t_end, HISTORY_MAX_SAMPLES,
              t_end / HISTORY_MAX_SAMPLES);
@@ -835,7 +867,7 @@ static void check_sizes(loader *L, xmlNodePtr root, const aems_design *d)
         points *= (double)ax[i]->n; /* 0 for an axis already reported as unusable */
     if (points > SWEEP_MAX_POINTS) {
         xmlNodePtr sn = child(root, "sweep");
-        diag(L, line_of(sn ? sn : root), "element 'sweep': %zu x %zu x %zu x %zu = %.3g points "
+        diag_el(L, sn ? sn : root, "element 'sweep': %zu x %zu x %zu x %zu = %.3g points "
              "(r x gamma x rho x v0), more than the %.0e a sweep may run: use coarser steps",
              ax[0]->n, ax[1]->n, ax[2]->n, ax[3]->n, points, SWEEP_MAX_POINTS);
     }
@@ -907,18 +939,25 @@ static void schema_parse_once(void)
         schema_status = AEMS_EPARSE;
 }
 
+/* An error about the whole file (no line): message, file. */
+static int file_error(aems_error *err, int code, const char *file, const char *msg)
+{
+    aems_error_set(err, code, "%s", msg);
+    aems_error_locate(err, file, 0);
+    return code;
+}
+
 static int validate(loader *L, xmlDocPtr doc, aems_error *err)
 {
     if (pthread_once(&schema_once, schema_parse_once) != 0 || schema_status == AEMS_ENOMEM)
-        return aems_error_set(err, AEMS_ENOMEM, "%s: cannot read the built-in schema", L->file);
+        return file_error(err, AEMS_ENOMEM, L->file, "cannot read the built-in schema");
     if (schema_status == AEMS_ENOTFOUND)
-        return aems_error_set(err, AEMS_ENOTFOUND, "%s: schema %s is not built in", L->file,
-                              SCHEMA_PATH);
+        return file_error(err, AEMS_ENOTFOUND, L->file, "schema " SCHEMA_PATH " is not built in");
     if (schema_status != AEMS_OK)
         return aems_error_set(err, AEMS_EPARSE, "built-in %s does not parse", SCHEMA_PATH);
     xmlSchemaValidCtxtPtr vc = xmlSchemaNewValidCtxt(schema_cached);
     if (!vc)
-        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", L->file);
+        return file_error(err, AEMS_ENOMEM, L->file, "out of memory");
     xmlSchemaSetValidStructuredErrors(vc, on_xml_error, L);
     size_t before = L->n_errors;
     int rc = xmlSchemaValidateDoc(vc, doc);
@@ -943,15 +982,21 @@ static void sort_by_line(aems_design_diags *d)
     }
 }
 
+/* The first error of the file as err: its message, the file, the line and the element. */
 static void first_error_to(const loader *L, aems_error *err, int code)
 {
     if (!err)
         return;
-    if (L->diags->n)
-        aems_error_set(err, code, "%s:%d: error: %s", L->file, L->diags->items[0].line,
-                       L->diags->items[0].message);
-    else
-        aems_error_set(err, code, "%s: error: unusable design file", L->file);
+    if (L->diags->n) {
+        const aems_design_diag *it = &L->diags->items[0];
+        aems_error_set(err, code, "%s", it->message);
+        aems_error_locate(err, L->file, it->line);
+        if (it->subject[0])
+            aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, it->subject, NULL);
+    } else {
+        aems_error_set(err, code, "unusable design file");
+        aems_error_locate(err, L->file, 0);
+    }
 }
 
 int aems_design_load_memory(const char *name, const char *data, size_t len, aems_design *d,
@@ -973,7 +1018,7 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
     xmlInitParser();
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt)
-        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", L.file);
+        return file_error(err, AEMS_ENOMEM, L.file, "out of memory");
     ctxt->_private = &L;
     L.ctxt = ctxt;
     ctxt->sax->internalSubset = on_doctype;
@@ -1071,13 +1116,11 @@ int aems_design_load_file(const char *path, aems_design *d, aems_design_diags *d
 
 void aems_design_diags_print(const aems_design_diags *diags, const char *file, FILE *out)
 {
-    for (size_t i = 0; i < diags->n; i++) {
-        if (diags->items[i].line > 0)
-            fprintf(out, "%s:%d: error: %s\n", file, diags->items[i].line,
-                    diags->items[i].message);
-        else
-            fprintf(out, "%s: error: %s\n", file, diags->items[i].message);
+    for (size_t i = 0; i < diags->n; i++)
+        aems_error_print_parts(out, file, diags->items[i].line, diags->items[i].message);
+    if (diags->n_total > diags->n) {
+        char more[64];
+        snprintf(more, sizeof more, "%zu more errors not shown", diags->n_total - diags->n);
+        aems_error_print_parts(out, file, 0, more);
     }
-    if (diags->n_total > diags->n)
-        fprintf(out, "%s: error: %zu more errors not shown\n", file, diags->n_total - diags->n);
 }

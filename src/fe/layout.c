@@ -21,8 +21,8 @@ static int attr_double(const char *file, xmlNode *e, const char *name, int requi
     xmlChar *v = xmlGetProp(e, (const xmlChar *)name);
     if (!v) {
         if (required)
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s> needs the attribute %s", file,
-                                  (long)xmlGetLineNo(e), (const char *)e->name, name);
+            return aems_error_at(err, AEMS_EPARSE, file,
+                                  (long)xmlGetLineNo(e), "<%s> needs the attribute %s", (const char *)e->name, name);
         return AEMS_OK;
     }
     char *end;
@@ -30,8 +30,8 @@ static int attr_double(const char *file, xmlNode *e, const char *name, int requi
     double d = strtod((const char *)v, &end);
     int bad = end == (char *)v || *end != '\0' || errno == ERANGE || !isfinite(d);
     if (bad) {
-        aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s %s=\"%s\">: not a finite number (metres)",
-                       file, (long)xmlGetLineNo(e), (const char *)e->name, name, (const char *)v);
+        aems_error_at(err, AEMS_EPARSE,
+                       file, (long)xmlGetLineNo(e), "<%s %s=\"%s\">: not a finite number (metres)", (const char *)e->name, name, (const char *)v);
         xmlFree(v);
         return AEMS_EPARSE;
     }
@@ -47,14 +47,14 @@ static int attr_string(const char *file, xmlNode *e, const char *name, int requi
     xmlChar *v = xmlGetProp(e, (const xmlChar *)name);
     if (!v) {
         if (required)
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s> needs the attribute %s", file,
-                                  (long)xmlGetLineNo(e), (const char *)e->name, name);
+            return aems_error_at(err, AEMS_EPARSE, file,
+                                  (long)xmlGetLineNo(e), "<%s> needs the attribute %s", (const char *)e->name, name);
         return AEMS_OK;
     }
     size_t n = strlen((const char *)v);
     if (n == 0 || n >= size) {
-        aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s %s>: length %zu, must be 1..%zu", file,
-                       (long)xmlGetLineNo(e), (const char *)e->name, name, n, size - 1);
+        aems_error_at(err, AEMS_EPARSE, file,
+                       (long)xmlGetLineNo(e), "<%s %s>: length %zu, must be 1..%zu", (const char *)e->name, name, n, size - 1);
         xmlFree(v);
         return AEMS_EPARSE;
     }
@@ -71,8 +71,8 @@ static int attrs_known(const char *file, xmlNode *e, const char *const *allowed,
         for (const char *const *k = allowed; *k; k++)
             ok |= !strcmp((const char *)a->name, *k);
         if (!ok)
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s>: unknown attribute %s", file,
-                                  (long)xmlGetLineNo(e), (const char *)e->name,
+            return aems_error_at(err, AEMS_EPARSE, file,
+                                  (long)xmlGetLineNo(e), "<%s>: unknown attribute %s", (const char *)e->name,
                                   (const char *)a->name);
     }
     return AEMS_OK;
@@ -89,8 +89,8 @@ static int attr_bool(const char *file, xmlNode *e, const char *name, int *out, a
     else if (!strcmp(buf, "false") || !strcmp(buf, "0"))
         *out = 0;
     else
-        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <%s %s=\"%s\">: use true or false",
-                              file, (long)xmlGetLineNo(e), (const char *)e->name, name, buf);
+        return aems_error_at(err, AEMS_EPARSE,
+                              file, (long)xmlGetLineNo(e), "<%s %s=\"%s\">: use true or false", (const char *)e->name, name, buf);
     return AEMS_OK;
 }
 
@@ -115,11 +115,11 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
         if (c->type != XML_ELEMENT_NODE)
             continue;
         if (!is(c, "member"))
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <tube> holds only <member>, not <%s>",
-                                  file, (long)xmlGetLineNo(c), (const char *)c->name);
+            return aems_error_at(err, AEMS_EPARSE,
+                                  file, (long)xmlGetLineNo(c), "<tube> holds only <member>, not <%s>", (const char *)c->name);
         if (t->n_segments == AEMS_LAYOUT_MAX_SEGMENTS)
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube %s: more than %d members",
-                                  file, (long)xmlGetLineNo(c), t->name, AEMS_LAYOUT_MAX_SEGMENTS);
+            return aems_error_at(err, AEMS_EPARSE,
+                                  file, (long)xmlGetLineNo(c), "tube %s: more than %d members", t->name, AEMS_LAYOUT_MAX_SEGMENTS);
         aems_layout_segment *s = &t->segment[t->n_segments];
         double region = 0;
         if ((rc = attrs_known(file, c, ma, err)) ||
@@ -127,17 +127,17 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
             (rc = attr_double(file, c, "region", 1, &region, err)))
             return rc;
         if (region != 1 && region != 2)
-            return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: member %s: region %g must be 1 or 2",
-                                  file, (long)xmlGetLineNo(c), s->member, region);
+            return aems_error_at(err, AEMS_EPARSE,
+                                  file, (long)xmlGetLineNo(c), "member %s: region %g must be 1 or 2", s->member, region);
         s->region = (int)region;
         t->n_segments++;
     }
     if (t->mirror && t->y_m == 0)
-        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube %s: a mirrored tube needs y != 0",
-                              file, (long)xmlGetLineNo(e), t->name);
+        return aems_error_at(err, AEMS_EPARSE,
+                              file, (long)xmlGetLineNo(e), "tube %s: a mirrored tube needs y != 0", t->name);
     if (t->n_segments == 0)
-        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube %s holds no <member>", file,
-                              (long)xmlGetLineNo(e), t->name);
+        return aems_error_at(err, AEMS_EPARSE, file,
+                              (long)xmlGetLineNo(e), "tube %s holds no <member>", t->name);
     return AEMS_OK;
 }
 
@@ -157,8 +157,8 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
 {
     xmlNode *root = xmlDocGetRootElement(doc);
     if (!root || !is(root, "aems-layout"))
-        return aems_error_set(err, AEMS_EPARSE, "%s: error: the root element must be <aems-layout>",
-                              file);
+        return aems_error_at(err, AEMS_EPARSE,
+                              file, 0, "the root element must be <aems-layout>");
     static const char *const ra[] = {"name", "version", NULL};
     int rc;
     char version[8] = "1";
@@ -167,21 +167,21 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
         (rc = attr_string(file, root, "version", 0, version, sizeof version, err)))
         return rc;
     if (strcmp(version, "1"))
-        return aems_error_set(err, AEMS_EPARSE, "%s: error: layout version %s, this aems reads 1", file,
+        return aems_error_at(err, AEMS_EPARSE, file, 0, "layout version %s, this aems reads 1",
                               version);
     for (xmlNode *c = root->children; c; c = c->next) {
         if (c->type != XML_ELEMENT_NODE)
             continue;
         if (is(c, "tube")) {
             if (l->n_tubes == AEMS_LAYOUT_MAX_TUBES)
-                return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: more than %d tubes", file,
-                                      (long)xmlGetLineNo(c), AEMS_LAYOUT_MAX_TUBES);
+                return aems_error_at(err, AEMS_EPARSE, file,
+                                      (long)xmlGetLineNo(c), "more than %d tubes", AEMS_LAYOUT_MAX_TUBES);
             if ((rc = read_tube(file, c, &l->tube[l->n_tubes++], err)))
                 return rc;
             for (size_t u = 0; u + 1 < l->n_tubes; u++)
                 if (!strcmp(l->tube[u].name, l->tube[l->n_tubes - 1].name))
-                    return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: tube name %s given twice",
-                                          file, (long)xmlGetLineNo(c), l->tube[u].name);
+                    return aems_error_at(err, AEMS_EPARSE,
+                                          file, (long)xmlGetLineNo(c), "tube name %s given twice", l->tube[u].name);
         } else if (is(c, "bumper")) {
             static const char *const ba[] = {"thickness", "margin", NULL};
             l->has_bumper = 1;
@@ -190,9 +190,9 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
                 (rc = attr_double(file, c, "margin", 0, &l->bumper_margin_m, err)))
                 return rc;
             if (!(l->bumper_thickness_m > 0) || !(l->bumper_margin_m >= 0))
-                return aems_error_set(err, AEMS_EPARSE,
-                                      "%s:%ld: error: <bumper>: thickness %g m must be > 0, margin "
-                                      "%g m >= 0", file, (long)xmlGetLineNo(c),
+                return aems_error_at(err, AEMS_EPARSE, file, (long)xmlGetLineNo(c),
+                                      "<bumper>: thickness %g m must be > 0, margin "
+                                      "%g m >= 0",
                                       l->bumper_thickness_m, l->bumper_margin_m);
         } else if (is(c, "engine")) {
             if ((rc = read_point(file, c, l->engine_cg_m, err)))
@@ -201,18 +201,18 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
             if ((rc = read_point(file, c, l->body_cg_m, err)))
                 return rc;
         } else {
-            return aems_error_set(err, AEMS_EPARSE,
-                                  "%s:%ld: error: unknown element <%s> (tube, bumper, engine, body)",
-                                  file, (long)xmlGetLineNo(c), (const char *)c->name);
+            return aems_error_at(err, AEMS_EPARSE,
+                                  file, (long)xmlGetLineNo(c),
+                                  "unknown element <%s> (tube, bumper, engine, body)", (const char *)c->name);
         }
     }
     if (l->n_tubes == 0)
-        return aems_error_set(err, AEMS_EPARSE, "%s:%ld: error: <aems-layout> holds no <tube>",
-                              file, (long)xmlGetLineNo(root));
+        return aems_error_at(err, AEMS_EPARSE,
+                              file, (long)xmlGetLineNo(root), "<aems-layout> holds no <tube>");
     /* what the elements above cannot show: named after the file */
     aems_error e2;
     if ((rc = aems_layout_check(l, &e2)) != AEMS_OK)
-        return aems_error_set(err, rc, "%s: error: %s", file, e2.message);
+        return aems_error_at(err, rc, file, 0, "%s", e2.message);
     return AEMS_OK;
 }
 
@@ -244,7 +244,7 @@ int aems_layout_read_memory(const char *data, size_t size, const char *name, aem
     for (int k = 0; k < 3; k++)
         out->engine_cg_m[k] = out->body_cg_m[k] = NAN;
     if (size > 1u << 20)
-        return aems_error_set(err, AEMS_EPARSE, "%s: error: %zu bytes, a layout is at most 1 MiB", name,
+        return aems_error_at(err, AEMS_EPARSE, name, 0, "%zu bytes, a layout is at most 1 MiB",
                               size);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt)
@@ -266,8 +266,8 @@ int aems_layout_read_memory(const char *data, size_t size, const char *name, aem
         int line = first.seen ? first.line : e ? e->line : 0;
         const char *msg = first.seen ? first.message
                                      : e && e->message ? e->message : "parse error";
-        rc = aems_error_set(err, AEMS_EPARSE, "%s:%d: error: not well-formed XML: %s", name,
-                            line > 0 ? line : 1, msg);
+        rc = aems_error_at(err, AEMS_EPARSE, name,
+                            line > 0 ? line : 1, "not well-formed XML: %s", msg);
         /* libxml2 messages end in a newline and may hold more ("... indicate encoding !\n
          * Bytes: 0xFF ..."), and echo raw bytes of the file: make the message one printable
          * line (newlines and tabs to spaces, other control bytes to '?'). */
@@ -283,7 +283,7 @@ int aems_layout_read_memory(const char *data, size_t size, const char *name, aem
                 err->message[--n] = '\0';
         }
     } else if (doc->intSubset || doc->extSubset) {
-        rc = aems_error_set(err, AEMS_EPARSE, "%s: error: a DOCTYPE is not allowed in a layout", name);
+        rc = aems_error_at(err, AEMS_EPARSE, name, 0, "a DOCTYPE is not allowed in a layout");
     } else {
         rc = read_doc(name, doc, out, err);
     }
@@ -296,7 +296,7 @@ int aems_layout_read_file(const char *path, aems_layout *out, aems_error *err)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return aems_error_set(err, AEMS_EIO, "%s: error: cannot read: %s", path, strerror(errno));
+        return aems_error_at(err, AEMS_EIO, path, 0, "cannot read: %s", strerror(errno));
     char *buf = malloc((1u << 20) + 1);
     if (!buf) {
         fclose(f);
@@ -305,7 +305,7 @@ int aems_layout_read_file(const char *path, aems_layout *out, aems_error *err)
     size_t n = fread(buf, 1, (1u << 20) + 1, f);
     int bad = ferror(f);
     fclose(f);
-    int rc = bad ? aems_error_set(err, AEMS_EIO, "%s: error: read error", path)
+    int rc = bad ? aems_error_at(err, AEMS_EIO, path, 0, "read error")
                  : aems_layout_read_memory(buf, n, path, out, err);
     free(buf);
     return rc;

@@ -216,18 +216,19 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     return AEMS_OK;
 }
 
-/* The file line of the member a column-design message names ("member k1p: ..."). */
-static int member_line(const aems_design *d, const char *msg)
+/* Point a stage's error about a member (its subject) at that member's <member> line of the
+ * design file; returns the line (0: not a member, built in, or not in the design). */
+static int locate_member(const aems_design *d, aems_error *e)
 {
-    const char *p = strstr(msg, "member ");
-    if (!p)
+    if (e->subject_kind != AEMS_SUBJECT_MEMBER)
         return 0;
-    p += 7;
-    size_t n = strcspn(p, ": ");
-    for (size_t i = 0; i < d->columns.n_members; i++)
-        if (strlen(d->columns.members[i].name) == n &&
-            strncmp(d->columns.members[i].name, p, n) == 0)
-            return d->columns.members[i].line;
+    for (size_t i = 0; i < d->columns.n_members; i++) {
+        const aems_design_member *m = &d->columns.members[i];
+        if (m->line > 0 && strcmp(m->name, e->subject) == 0) {
+            aems_error_locate(e, d->source, m->line);
+            return m->line;
+        }
+    }
     return 0;
 }
 
@@ -354,7 +355,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
     if (rc == AEMS_EINVAL) {
         /* unusable (e.g. a section that cannot carry its load): at the member's line */
         stage_set(r, AEMS_STAGE_COLUMNS, AEMS_STAGE_FAILED, "%s", cerr.message);
-        r->error_line = member_line(run, cerr.message);
+        r->error_line = locate_member(run, &cerr);
         if (err)
             *err = cerr;
         return rc;
@@ -364,7 +365,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         stage_set(r, AEMS_STAGE_COLUMNS, AEMS_STAGE_FAILED, "%s", cerr.message);
         r->verdict_pass = 0;
         snprintf(r->verdict, sizeof r->verdict, "FAIL: %.900s", cerr.message);
-        r->error_line = member_line(run, cerr.message);
+        r->error_line = locate_member(run, &cerr);
         if (err)
             *err = cerr;
         return rc;
@@ -385,7 +386,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         aems_pipeline_crush_report(r);
         if (!r->columns.all_intermediate) {
             /* a slender member would buckle globally (eq. 23): not a design to mesh */
-            r->error_line = member_line(run, v.message);
+            r->error_line = locate_member(run, &v);
             if (err)
                 *err = v;
             return AEMS_EDESIGN;

@@ -131,8 +131,8 @@ int aems_template_load(const char *dir, const char *rel, aems_template *out, aem
     if (!dir) {
         const aems_embedded_file *f = aems_embedded_find(out->name);
         if (!f) {
-            int rc = aems_error_set(err, AEMS_ENOTFOUND, "%s: error: template missing (not embedded)",
-                                    out->name);
+            int rc = aems_error_at(err, AEMS_ENOTFOUND,
+                                    out->name, 0, "template missing (not embedded)");
             aems_template_release(out);
             return rc;
         }
@@ -147,8 +147,8 @@ int aems_template_load(const char *dir, const char *rel, aems_template *out, aem
     }
     FILE *fp = fopen(out->name, "rb");
     if (!fp) {
-        int rc = aems_error_set(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO,
-                                "%s: error: template missing or unreadable: %s", out->name,
+        int rc = aems_error_at(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO, out->name, 0,
+                                "template missing or unreadable: %s",
                                 strerror(errno));
         aems_template_release(out);
         return rc;
@@ -163,7 +163,7 @@ int aems_template_load(const char *dir, const char *rel, aems_template *out, aem
     int bad = ferror(fp);
     fclose(fp);
     if (bad || out->size > TEMPLATE_MAX_BYTES) {
-        int rc = aems_error_set(err, bad ? AEMS_EIO : AEMS_EPARSE, "%s: error: template %s", out->name,
+        int rc = aems_error_at(err, bad ? AEMS_EIO : AEMS_EPARSE, out->name, 0, "template %s",
                                 bad ? "read error" : "larger than 4 MiB");
         aems_template_release(out);
         return rc;
@@ -213,15 +213,15 @@ static int walk(const aems_template *t, const aems_template_vars *v, FILE *out, 
             const char *q = name;
             while (q < end && q - name < 40 && *q != '\n')
                 q++;
-            return aems_error_set(err, AEMS_EPARSE,
-                                  "%s:%ld: error: malformed placeholder '{{%.*s': use {{name}} "
-                                  "(letters, digits, '_', '.') or {{{{ for a literal {{", t->name,
-                                  line, (int)(q - name), name);
+            return aems_error_at(err, AEMS_EPARSE, t->name,
+                                  line,
+                                  "malformed placeholder '{{%.*s': use {{name}} "
+                                  "(letters, digits, '_', '.') or {{{{ for a literal {{", (int)(q - name), name);
         }
         const tvar *tv = find(v, name, (size_t)(p - name));
         if (!tv)
-            return aems_error_set(err, AEMS_ENOTFOUND,
-                                  "%s:%ld: error: unknown placeholder {{%.*s}}", t->name, line,
+            return aems_error_at(err, AEMS_ENOTFOUND, t->name, line,
+                                  "unknown placeholder {{%.*s}}",
                                   (int)(p - name), name);
         if (out) {
             int rc = AEMS_OK;
