@@ -95,11 +95,9 @@ int aems_cli_run(int argc, char **argv)
     rc = aems_pipeline_write(&res, outdir, &files, &err);
     if (rc != AEMS_OK) {
         if (strstr(err.message, AEMS_OUTSET_MIXED))
-            fprintf(stderr, "aems run: %s
-", cli_error_text(&err));
+            fprintf(stderr, "aems run: %s\n", cli_error_text(&err));
         else
-            fprintf(stderr, "aems run: %s (nothing in %s was changed)
-", cli_error_text(&err),
+            fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", cli_error_text(&err),
                     outdir);
         aems_pipeline_result_free(&res);
         return rc == AEMS_EIO ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
