@@ -181,7 +181,7 @@ static int cmd_generate(int argc, char **argv)
     if (rc == AEMS_OK)
         rc = aems_doe_generate(&plan, dir, &go, &err);
     if (rc != AEMS_OK) {
-        fprintf(stderr, "%s\n", err.message);
+        fprintf(stderr, "%s\n", cli_error_text(&err));
         aems_doe_plan_free(&plan);
         return exit_for(rc) == AEMS_EXIT_VERDICT ? AEMS_EXIT_INPUT : exit_for(rc);
     }
@@ -223,7 +223,7 @@ static int cmd_run(int argc, char **argv)
     aems_error_clear(&err);
     int rc = aems_doe_run_local(argv[optind], NULL, 0, (int)jobs, &to, &err);
     if (rc != AEMS_OK)
-        fprintf(stderr, "aems doe run: %s\n", err.message);
+        fprintf(stderr, "aems doe run: %s\n", cli_error_text(&err));
     return exit_for(rc);
 }
 
@@ -257,7 +257,7 @@ static int cmd_task(int argc, char **argv)
     aems_error_clear(&err);
     int rc = aems_doe_task(argv[optind], id, &to, &err);
     if (rc != AEMS_OK)
-        fprintf(stderr, "aems doe task: %s\n", err.message);
+        fprintf(stderr, "aems doe task: %s\n", cli_error_text(&err));
     else
         printf("aems doe task: point %ld ok\n", id);
     return exit_for(rc);
@@ -289,7 +289,7 @@ static int cmd_resubmit(int argc, char **argv)
     aems_error_clear(&err);
     int rc = aems_doe_pending(dir, &ids, &n, &err);
     if (rc != AEMS_OK) {
-        fprintf(stderr, "aems doe resubmit: %s\n", err.message);
+        fprintf(stderr, "aems doe resubmit: %s\n", cli_error_text(&err));
         return exit_for(rc);
     }
     if (n == 0) {
@@ -340,7 +340,7 @@ static int cmd_collect(int argc, char **argv)
     aems_error_clear(&err);
     int rc = aems_doe_collect(argv[optind], &t, &err);
     if (rc != AEMS_OK) {
-        fprintf(stderr, "aems doe collect: %s\n", err.message);
+        fprintf(stderr, "aems doe collect: %s\n", cli_error_text(&err));
         aems_doe_table_free(&t);
         return exit_for(rc);
     }

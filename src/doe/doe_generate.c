@@ -197,11 +197,13 @@ static int generate_point(const aems_doe_plan *p, xmlDocPtr study, const char *d
         add_predictions(pt, &res);
     } else if (rc == AEMS_OK) {
         /* the design of this point is not realisable: keep it, with why, and no task */
+        char reason[AEMS_ERROR_FILE_MAX + AEMS_ERROR_MSG_MAX];
+        aems_error_format(&perr, reason, sizeof reason); /* FILE:LINE: error: MESSAGE */
         cJSON_AddStringToObject(pt, "state", "invalid");
-        cJSON_AddStringToObject(pt, "reason", perr.message);
+        cJSON_AddStringToObject(pt, "reason", reason);
         cJSON *st = cJSON_CreateObject();
         cJSON_AddStringToObject(st, "state", "invalid");
-        cJSON_AddStringToObject(st, "reason", perr.message);
+        cJSON_AddStringToObject(st, "reason", reason);
         char sfile[4300];
         snprintf(sfile, sizeof sfile, "%s/%s", pdir, DOE_STATUS);
         rc = doe_write_json(sfile, st, err);
