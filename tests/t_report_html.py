@@ -40,11 +40,22 @@ def check_common(root, states):
         assert t in tables, f"{t} missing"
     rows = tables["table-stages"].findall(f"{H}tbody/{H}tr")
     assert len(rows) == 8, len(rows)
+    return tables
+
+
+def check_stage_notes(tables, summary):
+    """Every stage row holds its whole note (issue 14 item 3: "2043 samples, 42" lost "events")."""
+    rows = tables["table-stages"].findall(f"{H}tbody/{H}tr")
+    notes = {s["stage"]: s.get("note", "") for s in summary["stages"]}
+    for r in rows:
+        assert (r[2].text or "") == notes[r[0].text], (r[0].text, r[2].text, notes[r[0].text])
+
+
+def check_missing(root, states):
     missing = [p for p in root.iter(H + "p") if p.get("class") == "missing"]
     for stage, state in states.items():
         if state == "missing":
             assert any(f"Stage '{stage}' missing" in (p.text or "") for p in missing), stage
-    return tables
 
 
 def series_count(svg):
@@ -60,6 +71,10 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         summary, states, root = run([], os.path.join(tmp, "v"))
         tables = check_common(root, states)
+        check_missing(root, states)
+        check_stage_notes(tables, summary)
+        st = {r[0].text: r for r in tables["table-stages"].findall(f"{H}tbody/{H}tr")}
+        assert st["matching"][1].text == "done" and st["matching"].get("class") == "ok"
         plots = svgs(root)
         want = {"plot-displacement": 2, "plot-velocity": 2, "plot-decel": 2, "plot-crush": 2,
                 "plot-energy": 4}
@@ -89,7 +104,10 @@ def main():
 
         # the preliminary study: sweep maps with the chosen point, or the sweep marked missing
         summary, states, root = run(["examples/paper-preliminary.xml"], os.path.join(tmp, "p"))
-        check_common(root, states)
+        check_missing(root, states)
+        check_stage_notes(check_common(root, states), summary)
+        sweep_note = [s["note"] for s in summary["stages"] if s["stage"] == "sweep"][0]
+        assert "308" in sweep_note, sweep_note
         plots = svgs(root)
         if states["sweep"] == "done":
             for mid in ("map-peak-decel", "map-crash-mode"):
@@ -101,6 +119,18 @@ def main():
         else:
             assert states["sweep"] == "missing", states
             assert "map-peak-decel" not in plots
+        # a matching outside its tolerance: the stage ran, but its row is a failed verdict
+        xml = open("examples/paper-validation.xml", encoding="utf-8").read()
+        tight = xml.replace('<matching-tolerance unit="%">1</matching-tolerance>',
+                            '<matching-tolerance unit="%">0.1</matching-tolerance>')
+        assert tight != xml
+        path = os.path.join(tmp, "tight.xml")
+        open(path, "w", encoding="utf-8").write(tight)
+        summary, states, root = run([path], os.path.join(tmp, "t"))
+        tables = check_common(root, states)
+        st = {r[0].text: r for r in tables["table-stages"].findall(f"{H}tbody/{H}tr")}
+        assert st["matching"][1].text == "done: FAIL", st["matching"][1].text
+        assert st["matching"].get("class") == "bad", st["matching"].get("class")
     print("t_report_html: ok")
 
 

@@ -9,7 +9,7 @@
 
 #define RPT_MAX_COLS 14
 #define RPT_MAX_ROWS 48
-#define RPT_CELL 96
+#define RPT_CELL AEMS_ERROR_MSG_MAX /* a stage note or verdict is never cut (issue 14 item 3) */
 
 typedef struct rpt_table {
     char id[32];                 /* html id ("table-members") */

@@ -55,9 +55,15 @@ static void stages(const aems_pipeline_result *r, rpt_table *t)
     for (int s = 0; s < AEMS_STAGE_COUNT; s++) {
         int st = r->stage[s].state;
         int cls = st == AEMS_STAGE_DONE ? 1 : (st == AEMS_STAGE_SKIPPED ? 0 : 2);
+        const char *state = aems_stage_state_name(st);
+        /* a matching that ran but failed its tolerance is a failed verdict, not a green row */
+        if (s == AEMS_STAGE_MATCHING && st == AEMS_STAGE_DONE && !r->columns.matching.pass) {
+            cls = 2;
+            state = "done: FAIL";
+        }
         char note[RPT_CELL];
         snprintf(note, sizeof note, "%.*s", RPT_CELL - 1, r->stage[s].note);
-        row(t, cls, aems_stage_name(s), aems_stage_state_name(st), note);
+        row(t, cls, aems_stage_name(s), state, note);
     }
 }
 
