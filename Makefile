@@ -5,7 +5,7 @@ PREFIX  ?= /usr/local
 DESTDIR ?=
 BUILD   ?= build
 OPT     ?= -O2 -g
-VERSION := 0.1.0
+VERSION := $(shell sed -n 's/^#define AEMS_VERSION_STRING "\(.*\)"/\1/p' include/aems/version.h)
 
 XML_CFLAGS := $(shell pkg-config --cflags libxml-2.0 2>/dev/null || echo -I/usr/include/libxml2)
 XML_LIBS   := $(shell pkg-config --libs libxml-2.0 2>/dev/null || echo -lxml2)

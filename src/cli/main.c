@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "aems/version.h"
 #include "cli.h"
 
 static const struct {
@@ -33,6 +34,10 @@ int main(int argc, char **argv)
     if (argc < 2) {
         usage(stderr);
         return AEMS_EXIT_INPUT;
+    }
+    if (!strcmp(argv[1], "--version") || !strcmp(argv[1], "version")) {
+        printf("aems %s\n", aems_version());
+        return AEMS_EXIT_OK;
     }
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
         usage(stdout);

@@ -2,6 +2,7 @@
  * in the key names) and design.json (the column design and its matching), built with cJSON.
  * cJSON prints numbers with the shortest of %.15g/%.17g that round-trips: fixed, so that
  * re-running gives byte-identical files. */
+#include "aems/version.h"
 #include "pipeline_internal.h"
 
 #include <math.h>
@@ -256,6 +257,7 @@ cJSON *aems_pipeline_summary_json(const aems_pipeline_result *r, const aems_pipe
 {
     cJSON *o = cJSON_CreateObject();
     cJSON_AddStringToObject(o, "format", "aems-summary 1");
+    cJSON_AddStringToObject(o, "aems_version", aems_version());
     cJSON_AddStringToObject(o, "design_source", r->design.source);
     cJSON *st = cJSON_AddArrayToObject(o, "stages");
     for (int s = 0; s < AEMS_STAGE_COUNT; s++) {

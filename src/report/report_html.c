@@ -3,6 +3,7 @@
  * (svg_plot.c) of the LMS histories and the sweep maps. The style sheet is the embedded
  * templates/report/style.css, inlined. Serialised as XHTML so that it parses as XML too. */
 #include "aems/feresults.h"
+#include "aems/version.h"
 #include "aems/report.h"
 #include "aems/template.h"
 #include "embedded.h"
@@ -387,6 +388,7 @@ int rpt_render_page(xmlNodePtr body, const char *title, const char *source, char
     FILE *fp = NULL;
     if (v && etitle && esrc && !aems_template_set(v, "title", etitle) &&
         !aems_template_set(v, "source", esrc) &&
+        !aems_template_set(v, "version", aems_version()) &&
         !aems_template_set_block(v, "style", write_style, NULL) &&
         !aems_template_set_block(v, "body", write_body, &bc) &&
         (fp = open_memstream(&buf, &n)) != NULL) {

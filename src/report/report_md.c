@@ -1,5 +1,6 @@
 /* report_md.c — report.md: the report's tables in Markdown for a text reader (the same
  * tables as report.html, from report_tables.c), and the verdict. */
+#include "aems/version.h"
 #include "aems/report.h"
 #include "aems/template.h"
 #include "report_internal.h"
@@ -84,6 +85,7 @@ int aems_report_markdown(const aems_pipeline_result *r, char **out, size_t *len,
     int rc = AEMS_ENOMEM;
     if (!aems_template_set(v, "title", title) &&
         !aems_template_set(v, "source", r->design.source) &&
+        !aems_template_set(v, "version", aems_version()) &&
         !aems_template_set(v, "verdict", r->verdict[0] ? r->verdict : "none") &&
         !aems_template_set(v, "missing", note) &&
         !aems_template_set_block(v, "tables", write_tables, &c) &&
