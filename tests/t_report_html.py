@@ -93,6 +93,22 @@ def main():
         assert [r[0].text for r in rows] == ["k1p", "k1ppp", "k2p", "k2pp"]
         mt = {r[0].text: r[1].text for r in tables["table-matching"].findall(f"{H}tbody/{H}tr")}
         assert mt["matching verdict"] == "PASS", mt
+        # issue 14 item 6: the region totals against F̄p (Table 5 members carry 116 % / 115 %)
+        assert mt["Σ n P̄cr region 1 (gauges) / F̄p1"] == "233.091 / 200.740 = 116.1", mt
+        assert mt["Σ n P̄cr region 2 (gauges) / F̄p2"] == "172.157 / 149.147 = 115.4", mt
+        head = [h.text for h in tables["table-members"].iter(H + "th")]
+        assert head[-1] == "mass (kg)", head
+        assert rows[0][14].text == "1.953", rows[0][14].text  # k1p: 7850 kg/m3 x 720 mm2 x 350 mm
+        inp = {}
+        for r in tables["table-inputs"].findall(f"{H}tbody/{H}tr"):
+            inp.setdefault(r[0].text, []).append((r[1].text, r[2].text))
+        assert ("36", "km/h") in inp["impact speed V0"], inp["impact speed V0"]
+        for name, want in (("ultimate strength Su", ("300", "MPa")), ("Poisson ratio ν", ("0.3", "—")),
+                           ("strain-hardening factor η", ("1", "—")), ("wall gap", ("1", "mm")),
+                           ("lock speed v_lock", ("1e-05", "m/s")),
+                           ("relative tolerance rtol", ("1e-10", "—")),
+                           ("sheet gauge", ("step 0.05, rounding nearest", "mm"))):
+            assert inp.get(name) == [want], (name, inp.get(name))
         assert mt["F̄p2/F̄p1 (LMS)"] == "0.74299", mt
         if states["mesh"] == "done":
             ms = {r[0].text: r[1].text for r in tables["table-mass"].findall(f"{H}tbody/{H}tr")}

@@ -7,7 +7,7 @@
 
 #include "aems/pipeline.h"
 
-#define RPT_MAX_COLS 14
+#define RPT_MAX_COLS 15
 #define RPT_MAX_ROWS 48
 #define RPT_CELL AEMS_ERROR_MSG_MAX /* a stage note or verdict is never cut (issue 14 item 3) */
 

@@ -67,6 +67,25 @@ static void stages(const aems_pipeline_result *r, rpt_table *t)
     }
 }
 
+/* The sheet-gauge rule as one row: none, a step, or the list, with the rounding. */
+static void gauge_row(rpt_table *t, const aems_design_gauge *g)
+{
+    char b[RPT_CELL];
+    const char *round = g->rounding == AEMS_ROUND_UP ? "up" : "nearest";
+    if (g->mode == AEMS_GAUGE_STEP) {
+        snprintf(b, sizeof b, "step %.6g, rounding %s", g->step_m * 1e3, round);
+    } else if (g->mode == AEMS_GAUGE_LIST) {
+        size_t len = (size_t)snprintf(b, sizeof b, "list");
+        for (size_t i = 0; i < g->n_list && len + 16 < sizeof b; i++)
+            len += (size_t)snprintf(b + len, sizeof b - len, "%s %.6g", i ? "," : "",
+                                    g->list_m[i] * 1e3);
+        snprintf(b + len, sizeof b - len, "; rounding %s", round);
+    } else {
+        snprintf(b, sizeof b, "none (exact thickness)");
+    }
+    row(t, 0, "sheet gauge", b, "mm");
+}
+
 static void inputs(const aems_pipeline_result *r, rpt_table *t)
 {
     const aems_design *d = &r->design;
@@ -74,6 +93,7 @@ static void inputs(const aems_pipeline_result *r, rpt_table *t)
     qty(t, "payload mass m1", "%.6g", d->lms.m1_kg, "kg");
     qty(t, "engine-to-payload mass ratio ρ", "%.6g", d->lms.rho, "—");
     qty(t, "impact speed V0", "%.6g", d->lms.v0_m_per_s, "m/s");
+    qty(t, "impact speed V0", "%.6g", d->lms.v0_m_per_s * 3.6, "km/h");
     for (int j = 0; j < 2; j++) {
         char n[64];
         snprintf(n, sizeof n, "crushable length Lc%d", j + 1);
@@ -88,16 +108,24 @@ static void inputs(const aems_pipeline_result *r, rpt_table *t)
     qty(t, "absorbable-energy ratio r", "%.6g", d->lms.r, "—");
     qty(t, "adjustment factor γ", "%.6g", d->lms.gamma, "—");
     qty(t, "restitution e", "%.6g", d->lms.e_restitution, "—");
+    qty(t, "lock speed v_lock", "%.6g", d->lms.v_lock_m_per_s, "m/s");
     qty(t, "simulated time t_end", "%.6g", d->lms.t_end_s * 1e3, "ms");
+    qty(t, "relative tolerance rtol", "%.3g", d->lms_options.rtol, "—");
+    row(t, 0, "integration method", aems_lms_method_name(d->lms_options.method), "—");
     qty(t, "yield strength Sy", "%.6g", d->columns.material.sy_Pa / 1e6, "MPa");
+    qty(t, "ultimate strength Su", "%.6g", d->columns.material.su_Pa / 1e6, "MPa");
     qty(t, "elastic modulus E", "%.6g", d->columns.material.e_Pa / 1e9, "GPa");
+    qty(t, "Poisson ratio ν", "%.6g", d->columns.material.nu, "—");
     qty(t, "density", "%.6g", d->columns.material.density_kg_per_m3, "kg/m³");
     row(t, 0, "section model", aems_design_section_name(d->columns.section), "—");
     row(t, 0, "bending axis", aems_design_axis_name(d->columns.axis), "—");
     qty(t, "end-condition factor C", "%.6g", d->columns.end_condition_c, "—");
+    qty(t, "strain-hardening factor η", "%.6g", d->columns.eta, "—");
     qty(t, "matching tolerance", "%.6g", 100.0 * d->columns.matching_tolerance, "%");
+    gauge_row(t, &d->columns.gauge);
     row(t, 0, "layout", d->export_.layout, "—");
     qty(t, "element size", "%.6g", d->export_.element_size_m * 1e3, "mm");
+    qty(t, "wall gap", "%.6g", d->export_.wall_gap_m * 1e3, "mm");
     row(t, 0, "deck units", d->export_.units, "—");
 }
 
@@ -195,14 +223,14 @@ static void metrics(const aems_pipeline_result *r, rpt_table *t)
 
 static void members(const aems_pipeline_result *r, rpt_table *t)
 {
-    head(t, "table-members", "Members (eqs. 16–23)", 14, "member", "region", "n", "b (mm)",
+    head(t, "table-members", "Members (eqs. 16–23)", 15, "member", "region", "n", "b (mm)",
          "h (mm)", "l (mm)", "t (mm)", "t gauge (mm)", "A* (mm²)", "l/ε", "l/ε1",
-         "intermediate", "P̄cr (kN)", "share of F̄p");
+         "intermediate", "P̄cr (kN)", "share of F̄p", "mass (kg)");
     if (r->stage[AEMS_STAGE_COLUMNS].state != AEMS_STAGE_DONE)
         return;
     for (size_t i = 0; i < r->columns.n_members; i++) {
         const aems_member_result *m = &r->columns.members[i];
-        char c[14][32];
+        char c[15][32];
         snprintf(c[1], 32, "%d", m->region);
         snprintf(c[2], 32, "%ld", m->count);
         row(t, m->intermediate ? 0 : 2, m->name, c[1], c[2], fmt(c[3], "%.2f", m->b_m * 1e3),
@@ -210,7 +238,8 @@ static void members(const aems_pipeline_result *r, rpt_table *t)
             fmt(c[6], "%.4f", m->t_m * 1e3), fmt(c[7], "%.2f", m->t_snapped_m * 1e3),
             fmt(c[8], "%.2f", m->area_snapped_m2 * 1e6), fmt(c[9], "%.3f", m->slenderness_snapped),
             fmt(c[10], "%.3f", m->slenderness_limit), m->intermediate ? "yes" : "NO",
-            fmt(c[12], "%.3f", m->pcr_snapped_N / 1e3), fmt(c[13], "%.4f", m->fp_share_snapped));
+            fmt(c[12], "%.3f", m->pcr_snapped_N / 1e3), fmt(c[13], "%.4f", m->fp_share_snapped),
+            fmt(c[14], "%.3f", m->mass_kg));
     }
 }
 
@@ -233,6 +262,18 @@ static void matching(const aems_pipeline_result *r, rpt_table *t)
     qty(t, "t̄2/t̄1", "%.5f", m->snapped.t2_over_t1, "—");
     qty(t, "mean P̄cr1", "%.3f", m->snapped.pcr_mean_N[0] / 1e3, "kN");
     qty(t, "mean P̄cr2", "%.3f", m->snapped.pcr_mean_N[1] / 1e3, "kN");
+    /* what the members of each region carry against the peak force they were sized for */
+    for (int j = 0; j < 2; j++) {
+        double sum = 0;
+        for (size_t i = 0; i < r->columns.n_members; i++)
+            if (r->columns.members[i].region == j + 1)
+                sum += (double)r->columns.members[i].count * r->columns.members[i].pcr_snapped_N;
+        double fp = r->tuning.spring[j].fp_N;
+        char n[64], b[64];
+        snprintf(n, sizeof n, "Σ n P̄cr region %d (gauges) / F̄p%d", j + 1, j + 1);
+        snprintf(b, sizeof b, "%.3f / %.3f = %.1f", sum / 1e3, fp / 1e3, 100.0 * sum / fp);
+        row(t, 0, n, b, "kN / kN = %");
+    }
     row(t, m->pass ? 1 : 2, "matching verdict", m->pass ? "PASS" : "FAIL", "—");
     row(t, r->columns.all_intermediate ? 1 : 2, "all members intermediate (eq. 23)",
         r->columns.all_intermediate ? "yes" : "NO", "—");
