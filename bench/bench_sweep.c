@@ -4,7 +4,9 @@
  * goes (LMS run with the uniform a1 samples, LMS run metrics-only, CFC 60 + 3 ms clip),
  * as medians of thread CPU time over 2000 points, at the default rtol and at 1e-6. The
  * sweep lines give wall time and process CPU time: on a shared machine the CPU figure is
- * what dedicated cores would do.
+ * what dedicated cores would do. Both spring tunings are timed: paper (F̄s = F̄p/s) and crush
+ * (each point's springs the envelopes of the Table 5 members, issue 13: a root solve per
+ * region and a few LMS runs per point).
  *
  * usage: build/bench/bench_sweep [N [THREADS...]]   e.g. bench_sweep 20000 1 2
  * The r step is 0.1/k so that r + Δr (Δr = 0.1) is a grid point and rule 1 needs no
@@ -156,6 +158,11 @@ int main(int argc, char **argv)
     printf("bench_sweep: %zu r (step %.6g) x %zu gamma (step %.6g) = %zu points, Table 2 "
            "case, t_end 0.1 s, CFC 60 at 10 kHz\n",
            cfg.r.n, 0.1 / k, cfg.gamma.n, 1.0 / (n_g - 1.0), cfg.r.n * cfg.gamma.n);
+    static aems_column_input crush_columns;
+    aems_column_input_validation(&crush_columns);
+    for (int tu = 0; tu < 2; tu++) {
+    cfg.crush_columns = tu ? &crush_columns : NULL;
+    printf("%s tuning:\n", tu ? "crush" : "paper");
     double rate1 = 0.0;
     for (int t = 0; t < n_threads; t++) {
         aems_sweep_result res;
@@ -181,6 +188,7 @@ int main(int argc, char **argv)
             printf("  chosen r %.6g gamma %.6g (%.4g g)\n", res.points[res.chosen].r,
                    res.points[res.chosen].gamma, res.points[res.chosen].metrics.peak_decel_g);
         aems_sweep_result_free(&res);
+    }
     }
     aems_sweep_config_free(&cfg);
     if (breakdown(2000, 1e-10, AEMS_LMS_TAYLOR) != 0 || breakdown(2000, 1e-10, AEMS_LMS_ADAMS) != 0 ||

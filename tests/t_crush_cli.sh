@@ -148,4 +148,23 @@ EOF2
 grep -q -- "--tuning: 'bogus' is not a tuning" "$tmp/err" || fail "lms --tuning bogus message"
 "$AEMS" design --tuning bogus >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "design --tuning bogus exit"
 [ ! -s "$tmp/out" ] || fail "design --tuning bogus: stdout not empty"
+# 8. aems sweep --tuning crush: a point's springs are the tubes' envelopes, the same run as
+# aems lms --tuning crush of that case (same integrator); the paper sweep is unchanged.
+"$AEMS" sweep --tuning crush --r 1.6 --gamma 1.2 --lc1 0.35 --lc2 0.75 --t-end 0.2 \
+  --method adams --json >"$tmp/sc.json" || fail "sweep --tuning crush exit $?"
+"$AEMS" sweep --r 1.6 --gamma 1.2 --lc1 0.35 --lc2 0.75 --t-end 0.2 --method adams --json \
+  >"$tmp/sp.json" || fail "sweep exit $?"
+"$AEMS" sweep --tuning paper --r 1.6 --gamma 1.2 --lc1 0.35 --lc2 0.75 --t-end 0.2 \
+  --method adams --json >"$tmp/sp2.json" || fail "sweep --tuning paper exit $?"
+cmp -s "$tmp/sp.json" "$tmp/sp2.json" || fail "sweep --tuning paper differs from the default"
+"$PY" - "$tmp/sc.json" "$tmp/sp.json" "$tmp/lc.json" "$tmp/lp.json" <<'EOF2' || fail "sweep crush JSON"
+import json, sys
+sc, sp, lc, lp = (json.load(open(f)) for f in sys.argv[1:5])
+c, p = sc["chosen"], sp["chosen"]
+assert c["x1_max_m"] == lc["metrics"]["x1_max_m"], (c["x1_max_m"], lc["metrics"]["x1_max_m"])
+assert c["peak_decel_g"] == lc["metrics"]["peak_decel_g"]
+assert c["fp1_N"] == lc["tuning"]["fp1_N"] and c["fp2_N"] == lc["tuning"]["fp2_N"]
+assert p["x1_max_m"] == lp["metrics"]["x1_max_m"] and p["fp1_N"] == lp["tuning"]["fp1_N"]
+EOF2
+"$AEMS" sweep --tuning nope >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "sweep --tuning nope exit"
 exit 0

@@ -238,6 +238,16 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
                     const aems_crush_design_options *o, const aems_lms_options *lo,
                     aems_crush_tuned *out, aems_error *err);
 
+/* The same on a caller's solver and result (a sweep thread's), so that no solver is built
+ * per call; `scratch` is overwritten (it holds the last LMS run, history on, events only).
+ * v_start (nullable: V0 for both) starts the closing-speed iteration, e.g. at a neighbouring
+ * case's settled speeds. */
+int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
+                       const double *v_start, const aems_lms_case *c,
+                       const aems_column_input *ci,
+                       const aems_crush_design_options *o, const aems_lms_options *lo,
+                       aems_crush_tuned *out, aems_error *err);
+
 #ifdef __cplusplus
 }
 #endif

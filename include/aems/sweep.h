@@ -24,6 +24,7 @@
 #include <stdio.h>
 
 #include "aems/error.h"
+#include "aems/crush.h"
 #include "aems/lms.h"
 
 #ifdef __cplusplus
@@ -98,6 +99,10 @@ typedef struct aems_sweep_config {
     int threads;               /* worker threads; <= 0: one per online core */
     aems_sweep_progress_fn progress; /* NULL: no progress reports */
     void *progress_user;
+    /* --- additive fields (issue 13) --- */
+    const aems_column_input *crush_columns; /* non-NULL: crush tuning, each point's springs
+                                             * the envelopes of these members (caller-owned) */
+    aems_crush_design_options crush;        /* its settings (aems_crush_design_options_default) */
 } aems_sweep_config;
 
 /* The sweep's integration method: the exact-flow Taylor series (aems/lms.h), ~8x cheaper per

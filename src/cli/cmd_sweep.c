@@ -29,6 +29,8 @@ static void usage(FILE *out)
             "  --m1 KG (820)  --lc1 M (0.25)  --lc2 M (0.25)  --e E (0.5)  --t-end S (0.1)\n"
             "  --rtol R       relative tolerance (default: aems lms's, 1e-10)\n"
             "  --method M     taylor (default: exact-flow series), adams or bdf (CVODE)\n"
+            "  --tuning T     paper (F̄s = F̄p/s, default) or crush: each point's springs the\n"
+            "                 envelopes of the design's tubes (built-in: Table 5 geometry)\n"
             "Feasibility rules (point feasible when all hold):\n"
             "  --dr D               1: CM1 and still CM1 at r + D (default 0.1)\n"
             "  --k1-crush-max F     2: k1 crush below F Lc1 (default 1: no full crush)\n"
@@ -151,8 +153,11 @@ int aems_cli_sweep(int argc, char **argv)
     static const char *const sweep_flags[] = {"--json", "--map", "--allow-k1-full", "--help",
                                               "-h", NULL};
     const char *design_file = cli_find_design_arg(argc, argv, sweep_flags);
+    static aems_design d;
+    static aems_column_input crush_columns;
+    int tuning = AEMS_TUNING_PAPER;
+    aems_design_default(&d);
     if (design_file) {
-        static aems_design d;
         if (cli_load_design(design_file, &d) != 0) {
             aems_sweep_config_free(&cfg);
             return AEMS_EXIT_INPUT;
@@ -163,6 +168,7 @@ int aems_cli_sweep(int argc, char **argv)
             return AEMS_EXIT_INPUT;
         }
         have_r = have_gamma = 1; /* the design's grids, or its single r and gamma */
+        tuning = d.spring_tuning;
     }
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = NULL;
@@ -231,6 +237,11 @@ int aems_cli_sweep(int argc, char **argv)
                 goto out;
             continue;
         }
+        if ((v = opt_value(argc, argv, &i, "--tuning", &m)) || m) {
+            if (cli_parse_tuning("--tuning", v, &tuning))
+                goto out;
+            continue;
+        }
         if ((v = opt_value(argc, argv, &i, "--csv", &m)) || m) {
             if (!v || !*v) {
                 fprintf(stderr, "aems sweep: --csv: missing file name\n");
@@ -255,6 +266,10 @@ int aems_cli_sweep(int argc, char **argv)
         goto fail_internal;
     if (map < 0)
         map = !json;
+    if (tuning == AEMS_TUNING_CRUSH) {
+        aems_pipeline_column_input(&d, NULL, &crush_columns);
+        cfg.crush_columns = &crush_columns;
+    }
 
     /* open the CSV before the runs: a bad path fails at once, not after the sweep; the file
      * appears only once complete (a failed sweep leaves the previous one untouched) */

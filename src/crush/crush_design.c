@@ -5,7 +5,8 @@
  * Envelope energy over Lc (eq. 9 rearranged): E = (Lc/2) [q (F̄p − F̄s) + (2 − p) F̄s]. In the
  * crush tuning F̄p,j = Σ n P̄cr(t_i) (eq. 17) and F̄s,j = Σ n Pm,dyn(t_i) (A&J), with each t_i
  * from its share of F̄p,j (eq. 17 inverse), so E is increasing in the one unknown F̄p,j
- * (t_i, P̄cr and Pm all grow with it, and 2 − p − q > 0): it is solved by bisection. */
+ * (t_i, P̄cr and Pm all grow with it, and 2 − p − q > 0): it is solved by bracketing
+ * (Illinois regula falsi on (0, F̄p,max]). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -178,7 +179,7 @@ static int region_energy(const region_ctx *x, double fp, double *e, aems_error *
     return rc;
 }
 
-/* Solve E(F̄p) = E_j by bisection on (0, F̄p,max). */
+/* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max). */
 static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_error *err)
 {
     const aems_column_input *ci = x->ci;
@@ -208,16 +209,36 @@ static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_err
                               "crush tuning: region %d's tubes absorb at most %.1f J over Lc%d "
                               "%g m at the thickest wall, below E%d = %.1f J",
                               x->region, e_hi, x->region, x->lc, x->region, e_target);
+    /* Illinois regula falsi on the bracket [lo, hi] (E(0) = 0, E(hi) ≥ E_j): superlinear
+     * on this smooth increasing function, never leaves the bracket; bisection steps when it
+     * stalls. Stops at |E − E_j| ≤ 1e-14 E_j or a bracket of 1e-15 F̄p. */
+    double g_lo = -e_target, g_hi = e_hi - e_target, fp = hi;
+    int side = 0;
     for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; it++) {
-        double mid = 0.5 * (lo + hi), e;
-        if ((rc = region_energy(x, mid, &e, err)))
+        double e, w = hi - lo;
+        fp = lo - g_lo * w / (g_hi - g_lo);
+        if (!(fp > lo && fp < hi))
+            fp = 0.5 * (lo + hi);
+        if ((rc = region_energy(x, fp, &e, err)))
             return rc;
-        if (e < e_target)
-            lo = mid;
-        else
-            hi = mid;
+        double g = e - e_target;
+        if (fabs(g) <= 1e-14 * e_target)
+            break;
+        if (g < 0) {
+            lo = fp;
+            g_lo = g;
+            if (side == -1)
+                g_hi *= 0.5;
+            side = -1;
+        } else {
+            hi = fp;
+            g_hi = g;
+            if (side == 1)
+                g_lo *= 0.5;
+            side = 1;
+        }
     }
-    *fp_out = 0.5 * (lo + hi);
+    *fp_out = fp;
     return AEMS_OK;
 }
 
@@ -276,23 +297,39 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
                     const aems_crush_design_options *o, const aems_lms_options *lo,
                     aems_crush_tuned *out, aems_error *err)
 {
-    double v[2] = {c->v0_m_per_s, c->v0_m_per_s};
+    aems_lms_solver *s;
+    int rc = aems_lms_solver_new(&s, err);
+    if (rc != AEMS_OK)
+        return rc;
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    rc = aems_crush_tune_on(s, &r, NULL, c, ci, o, lo, out, err);
+    aems_lms_result_free(&r);
+    aems_lms_solver_free(s);
+    return rc;
+}
+
+int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
+                       const double *v_start, const aems_lms_case *c,
+                       const aems_column_input *ci, const aems_crush_design_options *o,
+                       const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err)
+{
+    double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
     aems_lms_options opt = *lo;
     opt.record_history = 1;
     opt.output_dt_s = 0.0; /* events and end points: the yield is an event */
     opt.a1_dt_s = 0.0;
-    aems_lms_result r;
-    aems_lms_result_init(&r);
+    aems_lms_result *r = scratch;
     int rc = AEMS_OK;
     out->converged = 0;
     for (int it = 1; it <= AEMS_CRUSH_TUNE_MAX_ITERATIONS; it++) {
         if ((rc = aems_crush_tune_springs(c, ci, o, v, out, err)))
             break;
         out->iterations = it;
-        if ((rc = aems_lms_simulate(&out->lms, &opt, &r, err)))
+        if ((rc = aems_lms_solver_run(solver, &out->lms, &opt, r, err)))
             break;
         double vn[2] = {v[0], v[1]};
-        aems_crush_closing_speeds(&r, vn);
+        aems_crush_closing_speeds(r, vn);
         double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
         v[0] = vn[0];
         v[1] = vn[1];
@@ -301,6 +338,5 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
             break;
         }
     }
-    aems_lms_result_free(&r);
     return rc;
 }

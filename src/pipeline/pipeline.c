@@ -252,6 +252,12 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         rc = aems_pipeline_sweep_config(run, &cfg, err);
         if (rc != AEMS_OK)
             return rc;
+        static _Thread_local aems_column_input crush_columns;
+        if (run->spring_tuning == AEMS_DESIGN_TUNING_CRUSH) {
+            /* the sweep chooses r and gamma with the tubes' springs */
+            aems_pipeline_column_input(run, NULL, &crush_columns);
+            cfg.crush_columns = &crush_columns;
+        }
         aems_error werr;
         rc = aems_sweep_run(&cfg, &r->sweep, &werr);
         r->sweep_rules = cfg.rules;

@@ -23,6 +23,7 @@ void aems_sweep_config_default(aems_sweep_config *c)
     c->cfc_dt_s = 1e-4;
     c->clip_duration_s = 3e-3;
     c->threads = 0;
+    aems_crush_design_options_default(&c->crush); /* used only with crush_columns set */
 }
 
 int aems_sweep_config_preliminary(aems_sweep_config *c, aems_error *err)
@@ -82,9 +83,12 @@ typedef struct run_ctx {
 typedef struct thread_state {
     aems_lms_solver *solver;
     aems_lms_result lms;
+    aems_crush_tuned *crush;    /* crush tuning: this thread's tuned springs */
     double *decel;              /* filtered deceleration in g, cap entries */
     size_t cap;
 } thread_state;
+
+static void thread_fini(void *state);
 
 static int thread_init(void **state, void *c, aems_error *err)
 {
@@ -98,6 +102,10 @@ static int thread_init(void **state, void *c, aems_error *err)
         free(t);
         return rc;
     }
+    if (((const run_ctx *)c)->cfg->crush_columns && !(t->crush = malloc(sizeof *t->crush))) {
+        thread_fini(t);
+        return aems_error_set(err, AEMS_ENOMEM, "sweep: out of memory for a thread");
+    }
     *state = t;
     return AEMS_OK;
 }
@@ -109,6 +117,7 @@ static void thread_fini(void *state)
         return;
     aems_lms_solver_free(t->solver);
     aems_lms_result_free(&t->lms);
+    free(t->crush);
     free(t->decel);
     free(t);
 }
@@ -154,6 +163,20 @@ static void point_case(const run_ctx *x, size_t i, aems_lms_case *c, size_t *ir)
     c->v0_m_per_s = axis_value(&x->v0, iv);
 }
 
+/* Crush tuning: replace the springs' s_j of case cs by its tubes' envelopes (closing speeds
+ * iterated with LMS runs on the thread's solver). */
+static int crush_case(const run_ctx *x, thread_state *t, const double *v_start,
+                      aems_lms_case *cs, aems_error *e)
+{
+    if (!x->cfg->crush_columns)
+        return AEMS_OK;
+    int rc = aems_crush_tune_on(t->solver, &t->lms, v_start, cs, x->cfg->crush_columns,
+                                &x->cfg->crush, &x->opts_dr, t->crush, e);
+    if (rc == AEMS_OK)
+        *cs = t->crush->lms;
+    return rc;
+}
+
 /* Simulate point i and fill its row. A failed LMS run is recorded in the row (status and,
  * for the lowest such index, its message later); only out-of-memory is fatal. */
 static int run_point(void *state, size_t i, void *c, aems_error *err)
@@ -172,7 +195,9 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
     p->cfc_peak_g = p->clip3ms_g = NAN;
     aems_error e;
     aems_error_clear(&e);
-    int rc = aems_lms_solver_run(t->solver, &cs, &x->opts, &t->lms, &e);
+    int rc = crush_case(x, t, NULL, &cs, &e);
+    if (rc == AEMS_OK)
+        rc = aems_lms_solver_run(t->solver, &cs, &x->opts, &t->lms, &e);
     if (rc == AEMS_ENOMEM)
         return aems_error_set(err, rc, "%s", e.message);
     if (rc != AEMS_OK) {
@@ -194,8 +219,15 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
     /* rule 1 companion: only a CM1 point needs its mode at r + dr, and only when that r is
      * not a grid point (then the grid point's own run answers, after the pool) */
     if (p->metrics.crash_mode == 1 && x->cfg->rules.dr > 0.0 && x->r_plus_dr[ir] < 0) {
+        point_case(x, i, &cs, &ir);
         cs.r += x->cfg->rules.dr;
-        rc = aems_lms_solver_run(t->solver, &cs, &x->opts_dr, &t->lms, &e);
+        /* from the point's own settled closing speeds: r + dr is a neighbour */
+        double v_start[2];
+        if (x->cfg->crush_columns)
+            memcpy(v_start, t->crush->v_m_per_s, sizeof v_start);
+        rc = crush_case(x, t, x->cfg->crush_columns ? v_start : NULL, &cs, &e);
+        if (rc == AEMS_OK)
+            rc = aems_lms_solver_run(t->solver, &cs, &x->opts_dr, &t->lms, &e);
         if (rc == AEMS_ENOMEM)
             return aems_error_set(err, rc, "%s", e.message);
         p->crash_mode_dr = rc == AEMS_OK ? t->lms.metrics.crash_mode : 0;
