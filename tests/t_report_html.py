@@ -3,6 +3,7 @@ no external reference), holds the tables and, for every stage in the build, its 
 the right number of series; a stage not in the build is marked missing, never plotted.
 Runs `aems run` on the built-in validation case and on examples/paper-preliminary.xml."""
 import json
+import re
 import os
 import subprocess
 import sys
@@ -58,6 +59,27 @@ def check_missing(root, states):
             assert any(f"Stage '{stage}' missing" in (p.text or "") for p in missing), stage
 
 
+def check_legends(root):
+    """No legend box hides a curve point or a limit line, and each is wide enough for its
+    longest label at 7 px a character (issue 14 item 4)."""
+    for svg in root.iter(S + "svg"):
+        if svg.get("class") != "plot":
+            continue
+        box = [r for r in svg.iter(S + "rect") if r.get("class") == "legend-box"][0]
+        x, y, w, h = (float(box.get(k)) for k in ("x", "y", "width", "height"))
+        labels = [p.get("data-series") for p in svg.iter(S + "path") if p.get("class") == "series"]
+        assert w >= 7 * max(len(l) for l in labels) + 30, (svg.get("id"), w, labels)
+        for p in svg.iter(S + "path"):
+            if p.get("class") != "series":
+                continue
+            for a, b in re.findall(r"([-\d.]+) ([-\d.]+)", p.get("d")):
+                assert not (x <= float(a) <= x + w and y <= float(b) <= y + h), \
+                    (svg.get("id"), p.get("data-series"), a, b)
+        for l in svg.iter(S + "line"):
+            if l.get("class") == "limit":
+                assert not (y <= float(l.get("y1")) <= y + h), (svg.get("id"), "limit line")
+
+
 def series_count(svg):
     return len([p for p in svg.iter(S + "path") if p.get("class") == "series"])
 
@@ -77,12 +99,16 @@ def main():
         assert st["matching"][1].text == "done" and st["matching"].get("class") == "ok"
         plots = svgs(root)
         want = {"plot-displacement": 2, "plot-velocity": 2, "plot-decel": 2, "plot-crush": 2,
-                "plot-energy": 4}
+                "plot-energy": 6, "plot-forces": 2, "plot-fd-k1": 3, "plot-fd-k2": 3}
         if states["simulate"] == "done":
             for pid, n in want.items():
                 assert pid in plots, f"{pid} missing"
                 assert series_count(plots[pid]) == n, (pid, series_count(plots[pid]))
                 check_plot_axes(plots[pid])
+            check_legends(root)
+            # the energy plot closes the balance: the total meets 1/2 m V0^2 (its limit line)
+            e_limit = [t.text for t in plots["plot-energy"].iter(S + "text")]
+            assert "½ m V0² = 51.25 kJ" in e_limit, e_limit
             limits = [l for l in plots["plot-decel"].iter(S + "line") if l.get("class") == "limit"]
             assert len(limits) == 1, "the 30 g line"
             assert any(t.text == "30 g" for t in plots["plot-decel"].iter(S + "text"))
@@ -125,6 +151,8 @@ def main():
         sweep_note = [s["note"] for s in summary["stages"] if s["stage"] == "sweep"][0]
         assert "308" in sweep_note, sweep_note
         plots = svgs(root)
+        if states["simulate"] == "done":
+            check_legends(root)  # x1 ran behind the legend at 75-100 ms here
         if states["sweep"] == "done":
             for mid in ("map-peak-decel", "map-crash-mode"):
                 assert mid in plots, mid

@@ -81,6 +81,7 @@ static void missing(xmlNodePtr body, const aems_pipeline_result *r, int stage)
 typedef struct hist {
     size_t n;
     double *t_ms, *x1, *x2, *v1, *v2, *decel, *d1, *d2, *ke, *abs1, *abs2, *stored;
+    double *f1, *f2, *loss, *total; /* spring forces (kN), impact losses so far, the sum (kJ) */
 } hist;
 
 static int hist_build(const aems_lms_result *l, hist *h)
@@ -88,13 +89,23 @@ static int hist_build(const aems_lms_result *l, hist *h)
     memset(h, 0, sizeof *h);
     size_t n = l->n_history;
     double **cols[] = {&h->t_ms, &h->x1, &h->x2, &h->v1, &h->v2, &h->decel, &h->d1, &h->d2,
-                       &h->ke, &h->abs1, &h->abs2, &h->stored};
+                       &h->ke, &h->abs1, &h->abs2, &h->stored, &h->f1, &h->f2, &h->loss,
+                       &h->total};
     for (size_t k = 0; k < sizeof cols / sizeof cols[0]; k++)
         if (!(*cols[k] = malloc((n ? n : 1) * sizeof(double))))
             return -1;
     h->n = n;
+    size_t ev = 0;
+    double loss_J = 0;
     for (size_t i = 0; i < n; i++) {
         const aems_lms_sample *s = &l->history[i];
+        /* the kinetic energy the rigid-stop impacts took up to this sample (events in order) */
+        while (ev < l->n_events && l->events[ev].t_s <= s->t_s)
+            loss_J += l->events[ev++].impact_loss_J;
+        h->f1[i] = s->f_N[0] / 1e3;
+        h->f2[i] = s->f_N[1] / 1e3;
+        h->loss[i] = loss_J / 1e3;
+        h->total[i] = (s->ke_J + s->work_J[0] + s->work_J[1] + loss_J) / 1e3;
         h->t_ms[i] = s->t_s * 1e3;
         h->x1[i] = s->x1_m;
         h->x2[i] = s->x2_m;
@@ -114,7 +125,7 @@ static int hist_build(const aems_lms_result *l, hist *h)
 static void hist_free(hist *h)
 {
     double *cols[] = {h->t_ms, h->x1, h->x2, h->v1, h->v2, h->decel, h->d1, h->d2,
-                      h->ke, h->abs1, h->abs2, h->stored};
+                      h->ke, h->abs1, h->abs2, h->stored, h->f1, h->f2, h->loss, h->total};
     for (size_t k = 0; k < sizeof cols / sizeof cols[0]; k++)
         free(cols[k]);
 }
@@ -135,6 +146,42 @@ static void plot(xmlNodePtr parent, const aems_plot *p)
     xmlNodePtr svg = aems_svg_line_plot(p);
     if (svg)
         xmlAddChild(parent, svg);
+}
+
+/* The F–δ plane of each spring: its envelope (eq. 3: 0 → (δp, F̄p) → (δs, F̄s) → (Lc, F̄s)),
+ * the loading and unloading path the run took, and, when the crush check ran, the envelope
+ * of the region's tubes (Σ n P̄cr peak, Σ n Pm,dyn mean, to their usable stroke; issue 13
+ * item 3, issue 14 item 5). */
+static void force_crush_plots(xmlNodePtr div, const aems_pipeline_result *r, const hist *h)
+{
+    static const char *ids[2] = {"plot-fd-k1", "plot-fd-k2"};
+    static const char *titles[2] = {"Force against crush, k1 (interior)",
+                                    "Force against crush, k2 (foremost)"};
+    for (int j = 0; j < 2; j++) {
+        const aems_spring_tuning *sp = &r->tuning.spring[j];
+        double ex[4] = {0, sp->dp_m * 1e3, sp->ds_m * 1e3, sp->lc_m * 1e3};
+        double ey[4] = {0, sp->fp_N / 1e3, sp->fs_N / 1e3, sp->fs_N / 1e3};
+        double *dmm = malloc((h->n ? h->n : 1) * sizeof *dmm);
+        if (!dmm)
+            return;
+        for (size_t i = 0; i < h->n; i++)
+            dmm[i] = (j == 0 ? h->d1[i] : h->d2[i]) * 1e3;
+        aems_plot p = {.id = ids[j], .title = titles[j], .xlabel = "crush δ (mm)",
+                       .ylabel = "force F (kN)"};
+        series(&p, "spring envelope (eqs. 3, 9)", ex, ey, 4, 1);
+        series(&p, "path of the run", dmm, j == 0 ? h->f1 : h->f2, h->n, 0);
+        double tx[4], ty[4];
+        if (r->crush_checked) {
+            const aems_crush_region_check *c = &r->crush.region[j];
+            double end = fmin(sp->lc_m, c->usable_stroke_m > 0 ? c->usable_stroke_m : sp->lc_m);
+            tx[0] = 0, tx[1] = sp->dp_m * 1e3, tx[2] = sp->ds_m * 1e3, tx[3] = end * 1e3;
+            ty[0] = 0, ty[1] = c->sum_pcr_N / 1e3;
+            ty[2] = ty[3] = c->sum_pm_dynamic_N / 1e3;
+            series(&p, "tubes' envelope (Σ n P̄cr, Σ n Pm,dyn)", tx, ty, 4, 1);
+        }
+        plot(div, &p);
+        free(dmm);
+    }
 }
 
 static void lms_plots(xmlNodePtr body, const aems_pipeline_result *r)
@@ -190,7 +237,18 @@ static void lms_plots(xmlNodePtr body, const aems_pipeline_result *r)
     series(&p, "absorbed by k1", h.t_ms, h.abs1, h.n, 0);
     series(&p, "absorbed by k2", h.t_ms, h.abs2, h.n, 0);
     series(&p, "stored elastic", h.t_ms, h.stored, h.n, 1);
+    series(&p, "lost in impacts", h.t_ms, h.loss, h.n, 1);
+    series(&p, "total (kinetic + work + losses)", h.t_ms, h.total, h.n, 0);
+    static char ke0[48];
+    snprintf(ke0, sizeof ke0, "½ m V0² = %.2f kJ", r->tuning.ke0_J / 1e3);
+    p.hline[p.n_hlines++] = (aems_plot_hline){r->tuning.ke0_J / 1e3, ke0};
     plot(div, &p);
+    p = (aems_plot){.id = "plot-forces", .title = "Spring forces", .xlabel = "time t (ms)",
+                    .ylabel = "force F (kN)"};
+    series(&p, "F1 (k1, interior)", h.t_ms, h.f1, h.n, 0);
+    series(&p, "F2 (k2, foremost) = wall force", h.t_ms, h.f2, h.n, 1);
+    plot(div, &p);
+    force_crush_plots(div, r, &h);
     hist_free(&h);
 }
 

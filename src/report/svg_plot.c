@@ -4,6 +4,7 @@
 #include "svg_plot.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -174,6 +175,56 @@ static void axes(xmlNodePtr svg, const frame *f, const char *xlabel, const char 
     attr(yl, "transform", tr);
 }
 
+/* Width in px of a legend label at 11 px DejaVu Sans: 7 px a character (its widest common
+ * glyphs; a UTF-8 continuation byte is not a character). */
+static double label_width(const char *s)
+{
+    double n = 0;
+    for (const unsigned char *c = (const unsigned char *)s; c && *c; c++)
+        n += (*c & 0xC0) != 0x80;
+    return 7.0 * n;
+}
+
+/* Where the legend box goes: the corner of the plot area (top right, top left, bottom
+ * right, bottom left, in that order of preference) that covers the fewest points of the
+ * curves and limit lines, so that the legend hides no data where it can avoid it
+ * (issue 14 item 4). The box is as wide as the longest label. */
+static size_t legend_place(const aems_plot *p, const frame *f, double *bx, double *by,
+                           double *bw, double *bh)
+{
+    double wmax = 0;
+    for (size_t s = 0; s < p->n_series; s++)
+        wmax = fmax(wmax, label_width(p->series[s].label));
+    *bw = 36 + wmax;
+    *bh = 16.0 * (double)p->n_series + 6;
+    const double pad = 4;
+    double cx[4] = {f->px1 - pad - *bw, f->px0 + pad, f->px1 - pad - *bw, f->px0 + pad};
+    double cy[4] = {f->py0 + 2, f->py0 + 2, f->py1 - pad - *bh, f->py1 - pad - *bh};
+    size_t best = 0, best_hits = SIZE_MAX;
+    for (size_t c = 0; c < 4; c++) {
+        size_t hits = 0;
+        for (size_t s = 0; s < p->n_series; s++)
+            for (size_t i = 0; i < p->series[s].n; i++) {
+                double x = p->series[s].x[i], y = p->series[s].y[i];
+                if (!isfinite(x) || !isfinite(y))
+                    continue;
+                double px = fx(f, x), py = fy(f, y);
+                hits += px >= cx[c] && px <= cx[c] + *bw && py >= cy[c] && py <= cy[c] + *bh;
+            }
+        for (size_t h = 0; h < p->n_hlines; h++) {
+            double py = fy(f, p->hline[h].y);
+            hits += 1000 * (py >= cy[c] && py <= cy[c] + *bh); /* a limit line is a curve too */
+        }
+        if (hits < best_hits) {
+            best_hits = hits;
+            best = c;
+        }
+    }
+    *bx = cx[best];
+    *by = cy[best];
+    return best_hits;
+}
+
 xmlNodePtr aems_svg_line_plot(const aems_plot *p)
 {
     xmlNodePtr svg = svg_root(p->id, "plot", p->title);
@@ -201,6 +252,16 @@ xmlNodePtr aems_svg_line_plot(const aems_plot *p)
     if (f.x1 <= f.x0)
         f.x1 = f.x0 + 1;
     nice_range(&f.y0, &f.y1);
+    double bx, by, bw, bh;
+    if (legend_place(p, &f, &bx, &by, &bw, &bh) > 0) {
+        /* every corner covers data: raise the top of the axis by the legend's height, so
+         * that the band above the curves holds it */
+        double span = f.y1 - f.y0, room = (f.py1 - f.py0) - bh - 8;
+        if (room > 0.25 * (f.py1 - f.py0))
+            f.y1 = f.y0 + span * (f.py1 - f.py0) / room;
+        nice_range(&f.y0, &f.y1);
+        legend_place(p, &f, &bx, &by, &bw, &bh);
+    }
     axes(svg, &f, p->xlabel, p->ylabel, 1);
     xmlNodePtr legend_box = NULL;
     for (size_t s = 0; s < p->n_series; s++) {
@@ -245,25 +306,25 @@ xmlNodePtr aems_svg_line_plot(const aems_plot *p)
         if (!legend_box) {
             legend_box = el(svg, "rect");
             attr(legend_box, "class", "legend-box");
-            attrf(legend_box, "x", "%.2f", W - MR - 156);
-            attrf(legend_box, "y", "%.2f", MT + 2);
-            attr(legend_box, "width", "150");
-            attrf(legend_box, "height", "%.2f", 16.0 * (double)p->n_series + 6);
+            attrf(legend_box, "x", "%.2f", bx);
+            attrf(legend_box, "y", "%.2f", by);
+            attrf(legend_box, "width", "%.2f", bw);
+            attrf(legend_box, "height", "%.2f", bh);
             attr(legend_box, "fill", "#ffffff");
             attr(legend_box, "fill-opacity", "0.85");
         }
-        double ly = MT + 14 + 16.0 * (double)s;
+        double ly = by + 12 + 16.0 * (double)s;
         xmlNodePtr l = el(svg, "line");
         attr(l, "class", "legend");
-        attrf(l, "x1", "%.2f", W - MR - 150);
-        attrf(l, "x2", "%.2f", W - MR - 130);
+        attrf(l, "x1", "%.2f", bx + 6);
+        attrf(l, "x2", "%.2f", bx + 26);
         attrf(l, "y1", "%.2f", ly - 4);
         attrf(l, "y2", "%.2f", ly - 4);
         attr(l, "stroke", palette[s % AEMS_PLOT_MAX_SERIES]);
         attr(l, "stroke-width", "2");
         if (se->dashed)
             attr(l, "stroke-dasharray", "6 3");
-        text(svg, W - MR - 125, ly, NULL, "legend", se->label);
+        text(svg, bx + 31, ly, NULL, "legend", se->label);
     }
     for (size_t h = 0; h < p->n_hlines; h++) {
         double py = fy(&f, p->hline[h].y);
