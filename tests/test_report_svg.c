@@ -58,12 +58,11 @@ static void test_line_plot(void **state)
     aems_plot p = {.id = "plot-t", .title = "T", .xlabel = "time t (ms)",
                    .ylabel = "deceleration (g)"};
     p.series[p.n_series++] = (aems_plot_series){"up", x, y1, 11, 0};
-    p.series[p.n_series++] = (aems_plot_series){"down", x, y2, 11, 1};
     p.series[p.n_series++] = (aems_plot_series){"flat", x, y1, 1, 0};
     p.hline[p.n_hlines++] = (aems_plot_hline){5.0, "5 g"};
     xmlNodePtr svg = aems_svg_line_plot(&p);
     assert_non_null(svg);
-    assert_int_equal(count(svg, "path", "series"), 3);
+    assert_int_equal(count(svg, "path", "series"), 2);
     assert_int_equal(count(svg, "line", "limit"), 1);
     assert_int_equal(count(svg, "text", "axis-label"), 2);
     xmlNodePtr up = find(svg, "path", "series");
@@ -77,6 +76,25 @@ static void test_line_plot(void **state)
     xmlChar *y = xmlGetProp(lim, (const xmlChar *)"y1");
     assert_string_equal((const char *)y, "170.00");
     xmlFree(y);
+    /* the top-left corner is free of the diagonal: the legend goes there, the range stays */
+    xmlNodePtr box = find(svg, "rect", "legend-box");
+    xmlChar *bx = xmlGetProp(box, (const xmlChar *)"x");
+    assert_string_equal((const char *)bx, "76.00");
+    xmlFree(bx);
+    xmlFreeNode(svg);
+
+    /* an X of two diagonals and a limit line across the middle cover every corner: the axis
+     * top is raised so that the legend sits above the curves (the top point below 32 px) */
+    p.n_series = 0;
+    p.series[p.n_series++] = (aems_plot_series){"up", x, y1, 11, 0};
+    p.series[p.n_series++] = (aems_plot_series){"down", x, y2, 11, 1};
+    svg = aems_svg_line_plot(&p);
+    assert_non_null(svg);
+    up = find(svg, "path", "series");
+    d = xmlGetProp(up, (const xmlChar *)"d");
+    assert_null(strstr((const char *)d, "L624.00 32.00"));
+    assert_non_null(strstr((const char *)d, "M72.00 308.00"));
+    xmlFree(d);
     xmlFreeNode(svg);
 }
 
