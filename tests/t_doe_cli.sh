@@ -47,6 +47,18 @@ grep -q "(5/5 done, 0 failed)" "$tmp/run.txt" || fail "progress: $(cat "$tmp/run
 grep -q "5 points: 5 ok, 0 failed, 0 not run, 0 invalid" "$tmp/c1.txt" || fail "collect: $(tail -n 1 "$tmp/c1.txt")"
 "$AEMS" doe resubmit "$tmp/s" --dry-run | grep -q "nothing to submit" || fail "resubmit after all ok"
 
+# the OpenRadioss task where no OpenRadioss is installed: each point fails with why, and
+# collect lists them failed with that reason
+sed -e 's|<solver>calculix</solver>|<solver>openradioss</solver>|' \
+    -e 's|levels="0.9 1.0 1.1"|levels="1.0"|' examples/doe-validation.xml > "$tmp/orad.xml"
+"$AEMS" doe "$tmp/orad.xml" -o "$tmp/o" --quiet >/dev/null || fail "generate (openradioss)"
+env -u AEMS_OPENRADIOSS PATH=/usr/bin:/bin "$AEMS" doe run "$tmp/o" --jobs 2 2> "$tmp/orun.txt"
+[ $? -eq 1 ] || fail "doe run without OpenRadioss: exit not 1"
+grep -q "(2/2 done, 2 failed)" "$tmp/orun.txt" || fail "progress: $(cat "$tmp/orun.txt")"
+grep -q '"reason":.*OpenRadioss' "$tmp/o/points/0000/status.json" || fail "reason: $(cat "$tmp/o/points/0000/status.json")"
+"$AEMS" doe collect "$tmp/o" > "$tmp/oc.txt"; [ $? -eq 1 ] || fail "collect: exit"
+grep -q "2 points: 0 ok, 2 failed" "$tmp/oc.txt" || fail "collect: $(tail -n 1 "$tmp/oc.txt")"
+
 # bad factors: FILE:LINE at the <factor>, exit 2, nothing written
 bad() { # NAME SED-EXPR EXPECTED-SUBSTRING
   sed -e "$2" examples/doe-validation.xml > "$tmp/$1.xml"

@@ -28,7 +28,7 @@ typedef struct doe_option {
 } doe_option;
 
 enum { OPT_OUT = 'o', OPT_JOBS = 'j', OPT_HELP = 'h', OPT_CCX = 1000, OPT_THREADS, OPT_PAR,
-       OPT_QUIET, OPT_DRY };
+       OPT_QUIET, OPT_DRY, OPT_ORAD };
 
 static const doe_option gen_opts[] = {
     {"output", required_argument, OPT_OUT, "DIR", "study folder (created; required)"},
@@ -39,11 +39,15 @@ static const doe_option gen_opts[] = {
 static const doe_option run_opts[] = {
     {"jobs", required_argument, OPT_JOBS, "N", "tasks at once (default 1)"},
     {"ccx", required_argument, OPT_CCX, "PATH", "CalculiX executable (default: ccx on PATH)"},
+    {"openradioss", required_argument, OPT_ORAD, "DIR",
+     "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
     {"help", no_argument, OPT_HELP, NULL, "this help"},
     {NULL, 0, 0, NULL, NULL}};
 static const doe_option task_opts[] = {
     {"threads", required_argument, OPT_THREADS, "N", "solver threads (--cpus-per-task)"},
     {"ccx", required_argument, OPT_CCX, "PATH", "CalculiX executable (default: ccx on PATH)"},
+    {"openradioss", required_argument, OPT_ORAD, "DIR",
+     "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
     {"help", no_argument, OPT_HELP, NULL, "this help"},
     {NULL, 0, 0, NULL, NULL}};
 static const doe_option resubmit_opts[] = {
@@ -210,6 +214,8 @@ static int cmd_run(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
         } else if (key == OPT_CCX) {
             to.ccx = optarg;
+        } else if (key == OPT_ORAD) {
+            to.openradioss = optarg;
         } else {
             usage_one(stderr, 1);
             return AEMS_EXIT_INPUT;
@@ -242,6 +248,8 @@ static int cmd_task(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
         } else if (key == OPT_CCX) {
             to.ccx = optarg;
+        } else if (key == OPT_ORAD) {
+            to.openradioss = optarg;
         } else {
             usage_one(stderr, 2);
             return AEMS_EXIT_INPUT;

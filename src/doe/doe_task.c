@@ -1,6 +1,7 @@
 /* doe_task.c — one point's solver task and its status file, the list of points still to
  * run, and running the tasks on this machine without Slurm (`aems doe run`). */
 #include "aems/doe.h"
+#include "aems/feresults.h"
 #include "aems/verify.h"
 #include "doe_internal.h"
 
@@ -96,6 +97,49 @@ static int task_calculix(const char *pdir, const aems_doe_task_options *opt, cJS
     return pass ? AEMS_OK : AEMS_EDESIGN;
 }
 
+/* OpenRadioss: the Starter and Engine on the point's LS-DYNA deck (aems_openradioss_run,
+ * the same run as `aems fe --run`), then the FE results read back against the LMS
+ * (aems_fe_read_dir, fe.json in the point's folder); the regions' crush and energy go into
+ * the status. */
+static int task_openradioss(const char *pdir, const aems_doe_task_options *opt, cJSON *st,
+                            char *reason, size_t rsize)
+{
+    aems_openradioss orad;
+    aems_error e;
+    aems_error_clear(&e);
+    int rc = aems_openradioss_find(opt ? opt->openradioss : NULL, &orad, &e);
+    if (rc == AEMS_OK)
+        rc = aems_openradioss_run(&orad, pdir, opt && opt->threads > 0 ? opt->threads : 1,
+                                  stderr, &e);
+    static aems_fe_results fe;
+    if (rc == AEMS_OK)
+        rc = aems_fe_read_dir(pdir, &fe, &e);
+    if (rc == AEMS_OK)
+        rc = aems_fe_write(&fe, &e);
+    if (rc != AEMS_OK) {
+        snprintf(reason, rsize, "%s", e.message);
+        return rc;
+    }
+    cJSON *o = cJSON_AddObjectToObject(st, "fe");
+    cJSON_AddBoolToObject(o, "completed", fe.listing.completed != 0);
+    for (int j = 0; j < 2; j++) {
+        char key[48];
+        snprintf(key, sizeof key, "crush_max_region%d_m", j + 1);
+        cJSON_AddItemToObject(o, key, doe_json_number(fe.region[j].crush_max_m_fe));
+        snprintf(key, sizeof key, "energy_region%d_J", j + 1);
+        cJSON_AddItemToObject(o, key, doe_json_number(fe.region[j].energy_J_fe));
+    }
+    cJSON_AddItemToObject(o, "energy_share_region2", doe_json_number(fe.energy_share2_fe));
+    cJSON_AddStringToObject(o, "crash_mode", fe.crash_mode_fe);
+    int completed = fe.listing.completed;
+    aems_fe_results_free(&fe);
+    if (!completed) {
+        snprintf(reason, rsize, "OpenRadioss did not complete (see the point's listings)");
+        return AEMS_ESOLVER;
+    }
+    return AEMS_OK;
+}
+
 int aems_doe_task(const char *dir, long id, const aems_doe_task_options *opt, aems_error *err)
 {
     char path[4200], pdir[4200], spath[4300];
@@ -135,9 +179,7 @@ int aems_doe_task(const char *dir, long id, const aems_doe_task_options *opt, ae
     if (!strcmp(solver, "calculix")) {
         rc = task_calculix(pdir, opt, st, reason, sizeof reason);
     } else if (!strcmp(solver, "openradioss")) {
-        rc = AEMS_ENOTFOUND;
-        snprintf(reason, sizeof reason, "the OpenRadioss task is not part of this build: "
-                 "run the decks with the solver, then `aems fe` (docs/doe.md)");
+        rc = task_openradioss(pdir, opt, st, reason, sizeof reason);
     }
     cJSON_AddNumberToObject(st, "wall_s", now_s() - t0);
     if (rc != AEMS_OK) {
