@@ -59,6 +59,28 @@ grep -q '"reason":.*OpenRadioss' "$tmp/o/points/0000/status.json" || fail "reaso
 "$AEMS" doe collect "$tmp/o" > "$tmp/oc.txt"; [ $? -eq 1 ] || fail "collect: exit"
 grep -q "2 points: 0 ok, 2 failed" "$tmp/oc.txt" || fail "collect: $(tail -n 1 "$tmp/oc.txt")"
 
+# an OpenRadioss point's results as its task writes them (status.json "fe"): collect puts
+# them in its table and draws the FE-against-LMS crush scatter
+cat > "$tmp/o/points/0001/status.json" <<'JSON'
+{"state": "ok", "solver": "openradioss", "slurm_array_job_id": 12, "slurm_array_task_id": 1,
+ "fe": {"completed": true, "crush_max_region1_m": 0.561, "crush_max_region2_m": 0.735,
+        "energy_region1_J": 11200, "energy_region2_J": 33200, "energy_share_region2": 0.748,
+        "crash_mode": "CM1"}}
+JSON
+"$AEMS" doe collect "$tmp/o" > "$tmp/oc2.txt"; [ $? -eq 1 ] || fail "collect 2: exit"
+grep -q "2 points: 1 ok, 1 failed" "$tmp/oc2.txt" || fail "collect 2: $(tail -n 1 "$tmp/oc2.txt")"
+/usr/bin/python3 - "$tmp/o" <<'PY' || fail "collect's FE crush"
+import csv, sys, xml.etree.ElementTree as ET
+d = sys.argv[1]
+rows = {r["id"]: r for r in csv.DictReader(open(d + "/collect.csv"))}
+assert rows["1"]["fe_crush_region1_m"] == "0.561" and rows["1"]["fe_crush_region2_m"] == "0.735", rows["1"]
+assert rows["0"]["fe_crush_region1_m"] == "", rows["0"]
+assert rows["1"]["slurm_array_job_id"] == "12"
+root = ET.parse(d + "/doe_report.html").getroot()
+caps = [c.text for c in root.iter("{http://www.w3.org/1999/xhtml}figcaption")]
+assert any("FE crush of region 1 (m) against LMS crush of k1 (m)" in c for c in caps), caps
+PY
+
 # bad factors: FILE:LINE at the <factor>, exit 2, nothing written
 bad() { # NAME SED-EXPR EXPECTED-SUBSTRING
   sed -e "$2" examples/doe-validation.xml > "$tmp/$1.xml"

@@ -147,6 +147,7 @@ typedef struct aems_doe_row {
     int crash_mode;                /* LMS: 1 or 2 */
     int verdict_pass;
     double fe_mass_kg, fe_mass_dev, fe_stiffness_dev_max; /* CalculiX; NAN without */
+    double fe_crush_m[2];          /* OpenRadioss: each region's largest crush; NAN without */
     long slurm_array_job_id, slurm_array_task_id;         /* -1 outside Slurm */
 } aems_doe_row;
 

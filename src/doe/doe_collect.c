@@ -70,6 +70,7 @@ static void read_row(const char *dir, const aems_doe_plan *p, const cJSON *pt, a
     r->crash_mode = lms ? (int)doe_json_get(lms, "crash_mode") : 0;
     r->verdict_pass = cJSON_IsTrue(cJSON_GetObjectItem(pt, "verdict_pass"));
     r->fe_mass_kg = r->fe_mass_dev = r->fe_stiffness_dev_max = NAN;
+    r->fe_crush_m[0] = r->fe_crush_m[1] = NAN;
     r->slurm_array_job_id = r->slurm_array_task_id = -1;
     char spath[4300];
     snprintf(spath, sizeof spath, "%s/%s/%s", dir, r->folder, DOE_STATUS);
@@ -92,6 +93,8 @@ static void read_row(const char *dir, const aems_doe_plan *p, const cJSON *pt, a
         r->fe_mass_kg = doe_json_get(fe, "total_mass_kg");
         r->fe_mass_dev = doe_json_get(fe, "mass_dev");
         r->fe_stiffness_dev_max = doe_json_get(fe, "stiffness_dev_max");
+        r->fe_crush_m[0] = doe_json_get(fe, "crush_max_region1_m");
+        r->fe_crush_m[1] = doe_json_get(fe, "crush_max_region2_m");
     }
     cJSON_Delete(st);
 }
@@ -114,7 +117,8 @@ static int write_csv(const char *dir, const aems_doe_table *t, aems_error *err)
     len += (size_t)snprintf(s + len, cap - len,
                             ",x1_max_m,crush_k1_max_m,crush_k2_max_m,peak_decel_g,cfc60_peak_g,"
                             "crash_mode,verdict_pass,fe_total_mass_kg,fe_mass_dev,"
-                            "fe_stiffness_dev_max,slurm_array_job_id,slurm_array_task_id,"
+                            "fe_stiffness_dev_max,fe_crush_region1_m,fe_crush_region2_m,"
+                            "slurm_array_job_id,slurm_array_task_id,"
                             "reason\n");
     for (size_t i = 0; i < t->n_rows; i++) {
         const aems_doe_row *r = &t->rows[i];
@@ -129,6 +133,8 @@ static int write_csv(const char *dir, const aems_doe_table *t, aems_error *err)
         len += csv_num(s + len, cap - len, r->fe_mass_kg);
         len += csv_num(s + len, cap - len, r->fe_mass_dev);
         len += csv_num(s + len, cap - len, r->fe_stiffness_dev_max);
+        len += csv_num(s + len, cap - len, r->fe_crush_m[0]);
+        len += csv_num(s + len, cap - len, r->fe_crush_m[1]);
         len += (size_t)snprintf(s + len, cap - len, ",%ld,%ld,\"", r->slurm_array_job_id,
                                 r->slurm_array_task_id);
         for (const char *c = r->reason; *c && len + 4 < cap; c++) {
@@ -170,6 +176,8 @@ static int write_json(const char *dir, const aems_doe_table *t, aems_error *err)
         cJSON_AddItemToObject(fe, "total_mass_kg", doe_json_number(r->fe_mass_kg));
         cJSON_AddItemToObject(fe, "mass_dev", doe_json_number(r->fe_mass_dev));
         cJSON_AddItemToObject(fe, "stiffness_dev_max", doe_json_number(r->fe_stiffness_dev_max));
+        cJSON_AddItemToObject(fe, "crush_max_region1_m", doe_json_number(r->fe_crush_m[0]));
+        cJSON_AddItemToObject(fe, "crush_max_region2_m", doe_json_number(r->fe_crush_m[1]));
         cJSON_AddNumberToObject(o, "slurm_array_job_id", (double)r->slurm_array_job_id);
         cJSON_AddNumberToObject(o, "slurm_array_task_id", (double)r->slurm_array_task_id);
         cJSON_AddItemToArray(rows, o);
@@ -356,12 +364,25 @@ static int write_report(const char *dir, const aems_doe_table *t, aems_error *er
         y[i] = r->fe_mass_kg;
         n_fe += isfinite(y[i]);
     }
-    if (n_fe) {
+    if (n_fe)
         scatter(w, "FE (CalculiX) against LMS", "LMS mass m1 + m2 (kg)", "FE total mass (kg)",
                 x, y, n, 1);
-    } else {
-        welem(w, "p", "No point has FE results yet.");
+    /* the crash run (OpenRadioss): each region's largest crush, FE against LMS */
+    for (int j = 0; j < 2; j++) {
+        size_t n_crush = 0;
+        for (size_t i = 0; i < n; i++) {
+            x[i] = t->rows[i].crush_m[j];
+            y[i] = t->rows[i].fe_crush_m[j];
+            n_crush += isfinite(y[i]);
+        }
+        if (!n_crush)
+            continue;
+        n_fe += n_crush;
+        scatter(w, "FE (OpenRadioss) against LMS", j ? "LMS crush of k2 (m)" : "LMS crush of k1 (m)",
+                j ? "FE crush of region 2 (m)" : "FE crush of region 1 (m)", x, y, n, 1);
     }
+    if (!n_fe)
+        welem(w, "p", "No point has FE results yet.");
 
     welem(w, "h2", "Points");
     xmlTextWriterStartElement(w, (const xmlChar *)"table");
