@@ -13,6 +13,8 @@
 #   input=fifo       NAME.xml with @TMP@ replaced, and @TMP@/secret.fifo a FIFO: a loader
 #                    that opened the external entity would block there (caught by the timeout)
 #   input=missing    a path that does not exist;  input=directory  a folder
+#   input=named-fifo the design file itself is a FIFO no process writes (opening it
+#                    without O_NONBLOCK blocks: caught by the timeout)
 #   out=readonly     OUT on a read-only tmpfs (root) or a mode-0555 folder (not root)
 #   out=full         OUT on a tmpfs just large enough for the previous run (a full disk);
 #                    without mount rights, a file-size limit makes the writes fail instead
@@ -101,6 +103,7 @@ for xml in "$dir"/*.xml; do
       sed "s|@TMP@|$work|g" "$xml" >"$in" ;;
     missing) in=$work/no-such-design.xml ;;
     directory) in=$work/a-folder.xml; mkdir -p "$in" ;;
+    named-fifo) in=$work/design.xml; mkfifo "$in" ;;
   esac
   if [ "$setup" = tpl-typo ]; then
     cp -R templates "$work/tpl" && printf '$ {{no_such_card}}\n' >>"$work/tpl/lsdyna/main.k"
@@ -156,10 +159,10 @@ for xml in "$dir"/*.xml; do
     problems="$problems; stderr differs from $exp"
   fi
   n_err=$(grep -c ':[0-9][0-9]*: error: ' "$work/stderr")
-  if [ -n "$outmode" ] || [ "$input" = missing ] || [ "$input" = directory ]; then
+  if [ -n "$outmode" ] || [ "$input" = missing ] || [ "$input" = directory ] || [ "$input" = named-fifo ]; then
     # an output or file-system fault: one line, naming the path
     [ "$(wc -l <"$work/stderr")" -eq 1 ] || problems="$problems; want one line of stderr"
-    case "$input" in missing|directory) p=$in ;; *) p=$out ;; esac
+    case "$input" in missing|directory|named-fifo) p=$in ;; *) p=$out ;; esac
     grep -qF "$p" "$work/stderr" || problems="$problems; the message does not name $p"
   else
     [ "$n_err" -eq 1 ] || problems="$problems; $n_err FILE:LINE: error: lines, want 1"

@@ -8,6 +8,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -124,11 +125,62 @@ static void test_map(void **state)
     xmlFreeNode(svg);
 }
 
+/* The serialized svg holds no "nan" or "inf" (a coordinate of a degenerate frame) and at
+ * most `max_ticks` tick labels. */
+static void assert_drawable(xmlNodePtr svg, int max_ticks, const char *what)
+{
+    assert_non_null(svg);
+    xmlBufferPtr b = xmlBufferCreate();
+    assert_non_null(b);
+    xmlNodeDump(b, NULL, svg, 0, 0);
+    const char *t = (const char *)xmlBufferContent(b);
+    if (strstr(t, "nan") || strstr(t, "inf"))
+        fail_msg("%s: a coordinate is not finite", what);
+    int n = count(svg, "text", "tick");
+    if (n < 2 || n > max_ticks)
+        fail_msg("%s: %d tick labels", what, n);
+    xmlBufferFree(b);
+}
+
+/* F05 (issue 12): one point at r = 1e17 looped for ever in the tick code (v += step below
+ * the spacing of doubles); any finite range, degenerate, huge, tiny or with NaN, gives a
+ * bounded number of ticks and finite coordinates. A hang fails by the alarm. */
+static void test_extreme_ranges(void **state)
+{
+    (void)state;
+    alarm(30);
+    const double cases[][2] = {{1e17, 1e17},       {1e300, 1e300},   {-1e17, -1e17},
+                               {1.7e308, 1.7e308}, {-1.7e308, 1.7e308}, {1e-300, 1e-300},
+                               {1e-300, 2e-300},   {0, 0},           {1e17, 1e17 + 64},
+                               {5e-324, 1e-323},   {NAN, NAN},       {1.0, 1.0 + 1e-15}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char what[80];
+        snprintf(what, sizeof what, "range %g .. %g", cases[k][0], cases[k][1]);
+        double x[2] = {cases[k][0], cases[k][1]}, y[2] = {cases[k][1], cases[k][0]};
+        aems_plot p = {.id = "p", .title = "T", .xlabel = "x", .ylabel = "y", .n_series = 1};
+        p.series[0] = (aems_plot_series){.label = "s", .x = x, .y = y, .n = 2};
+        xmlNodePtr svg = aems_svg_line_plot(&p);
+        assert_drawable(svg, 2 * 24, what);
+        xmlFreeNode(svg);
+        double v[4] = {1, 2, 3, 4};
+        for (size_t n = 1; n <= 2; n++) {
+            aems_plot_map m = {.id = "m", .title = "M", .xlabel = "r", .ylabel = "g",
+                               .nx = n, .ny = n, .x = x, .y = x, .value = v,
+                               .value_label = "v", .mark_ix = 0, .mark_iy = 0};
+            svg = aems_svg_map(&m);
+            assert_drawable(svg, 2 * 24, what);
+            xmlFreeNode(svg);
+        }
+    }
+    alarm(0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_line_plot),
         cmocka_unit_test(test_map),
+        cmocka_unit_test(test_extreme_ranges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -3,6 +3,7 @@
  * of a file is collected (not only the first), each with its line, naming the element and
  * attribute. Untrusted input: XML_PARSE_NONET only, a DOCTYPE stops the parser before its
  * internal subset is read, and files above AEMS_DESIGN_FILE_MAX are refused unread. */
+#include "file_read.h"
 #include "aems/design.h"
 
 #include <errno.h>
@@ -1073,39 +1074,32 @@ int aems_design_load_file(const char *path, aems_design *d, aems_design_diags *d
         diags = &local;
     memset(diags, 0, sizeof *diags);
     loader L = {.file = path, .diags = diags};
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        int e = errno;
-        diag(&L, 0, "cannot open the design file: %s", strerror(e));
+    /* a regular file of at most AEMS_DESIGN_FILE_MAX bytes, never blocking on a FIFO
+     * (file_read.h); the messages are those of the loader */
+    char *buf;
+    size_t len;
+    aems_read_info info;
+    aems_read_status st = aems_file_read(path, AEMS_DESIGN_FILE_MAX, &buf, &len, &info);
+    if (st == AEMS_READ_CANNOT_OPEN) {
+        diag(&L, 0, "cannot open the design file: %s", strerror(info.errnum));
         aems_error_set(err, AEMS_EIO, "%s: error: cannot open the design file: %s", path,
-                       strerror(e));
+                       strerror(info.errnum));
         return AEMS_EIO;
     }
-    struct stat st;
-    if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(fp);
-        diag(&L, 0, "not a regular file");
-        aems_error_set(err, AEMS_EIO, "%s: error: not a regular file", path);
+    if (st == AEMS_READ_NOT_REGULAR) {
+        diag(&L, 0, "not a regular file (%s)", info.type);
+        aems_error_set(err, AEMS_EIO, "%s: error: not a regular file (%s)", path, info.type);
         return AEMS_EIO;
     }
-    if ((unsigned long long)st.st_size > AEMS_DESIGN_FILE_MAX) {
-        fclose(fp);
+    if (st == AEMS_READ_TOO_LARGE) {
         diag(&L, 1, "the file holds %lld bytes, more than the %u a design file may hold",
-             (long long)st.st_size, AEMS_DESIGN_FILE_MAX);
+             info.size, AEMS_DESIGN_FILE_MAX);
         first_error_to(&L, err, AEMS_EPARSE);
         return AEMS_EPARSE;
     }
-    size_t cap = (size_t)st.st_size + 1;
-    char *buf = malloc(cap);
-    if (!buf) {
-        fclose(fp);
+    if (st == AEMS_READ_NO_MEMORY)
         return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);
-    }
-    size_t len = fread(buf, 1, cap, fp);
-    int rerr = ferror(fp);
-    fclose(fp);
-    if (rerr) {
-        free(buf);
+    if (st != AEMS_READ_OK) {
         diag(&L, 0, "read error");
         return aems_error_set(err, AEMS_EIO, "%s: error: read error", path);
     }

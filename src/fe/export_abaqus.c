@@ -350,7 +350,9 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     }
     snprintf(mesh_path, n, "%.*s%s", (int)dl, path, mesh_name);
     int has_bumper = aems_mesh_ref_node(m, AEMS_REF_BUMPER, NULL) != 0;
-    rc = aems_template_set(v, "title", a.in->title);
+    char title[FE_SAFE_TEXT_MAX + 1];
+    fe_safe_text(title, sizeof title, a.in->title);
+    rc = aems_template_set(v, "title", title);
     rc |= aems_template_set(v, "units_name", a.u.name);
     rc |= aems_template_set(v, "units_description", a.u.description);
     rc |= aems_template_set(v, "mesh_file", mesh_name);
@@ -380,7 +382,7 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
         rc = fe_file_open(&mf, mesh_path, err);
         if (!rc) {
             aems_inp_mesh_options mo = {a.u.length, "S4R", 1, 0};
-            fprintf(mf.fp, "** aems mesh of '%s' (units %s), included by %s\n", a.in->title,
+            fprintf(mf.fp, "** aems mesh of '%s' (units %s), included by %s\n", title,
                     a.u.name, slash ? slash + 1 : path);
             rc = aems_inp_write_mesh(mf.fp, m, &mo, err);
             rc = fe_file_close(&mf, rc, err);

@@ -81,9 +81,9 @@ static void ccx_name(const char *in, char *out, size_t size)
 /* Set the placeholders every CalculiX template shares. */
 static int set_common(aems_template_vars *v, const aems_fe_input *in, const char *material)
 {
-    int rc = AEMS_OK;
-    if (rc == AEMS_OK)
-        rc = aems_template_set(v, "title", in->title);
+    char title[FE_SAFE_TEXT_MAX + 1];
+    fe_safe_text(title, sizeof title, in->title);
+    int rc = aems_template_set(v, "title", title);
     if (rc == AEMS_OK)
         rc = aems_template_set(v, "material", material);
     if (rc == AEMS_OK)

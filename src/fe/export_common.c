@@ -110,3 +110,26 @@ void fe_mass_balance_comment(char *line, size_t size, const char *cc,
              cc, b->lms_m1_kg, b->lms_m2_kg, b->lms_m1_kg + b->lms_m2_kg, cc, b->body_lumped_kg,
              b->shells_region1_kg, cc, b->engine_lumped_kg, b->shells_region2_kg, b->bumper_kg);
 }
+
+void fe_safe_text(char *out, size_t size, const char *text)
+{
+    size_t o = 0;
+    const char *c = text ? text : "";
+    /* nothing a deck reader takes for a keyword ('*'), a comment ('$', '**') or a blank
+     * data line at the start */
+    while (*c && (*c == ' ' || *c == '*' || *c == '$' || (unsigned char)*c < 32 || *c == 127))
+        c++;
+    for (; *c && o + 1 < size && o < FE_SAFE_TEXT_MAX; c++) {
+        unsigned char ch = (unsigned char)*c;
+        char put = ch < 32 || ch >= 127 ? ' ' : (char)ch; /* a newline would start a card */
+        if (put == '-' && o > 0 && out[o - 1] == '-')
+            put = '_'; /* "--" ends an XML comment (VTU) */
+        out[o++] = put;
+    }
+    while (o > 0 && out[o - 1] == ' ')
+        o--;
+    if (size)
+        out[o] = '\0';
+    if (o == 0)
+        snprintf(out, size, "aems");
+}

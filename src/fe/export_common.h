@@ -45,4 +45,13 @@ struct aems_template_vars;
 int fe_render_file(const struct aems_template *t, const struct aems_template_vars *v,
                    const char *path, aems_error *err);
 
+/* `text` (a title or name from the user) made safe as a deck's title card or inside a
+ * comment, the one sanitiser every writer uses (issue 12, X1): leading blanks, '*' and '$'
+ * removed (a line starting with '*' is a keyword in LS-DYNA and Abaqus/CalculiX, '$' a
+ * comment in LS-DYNA), control and non-ASCII bytes made spaces (a newline would end the
+ * card), "--" made "-_" (it ends an XML comment), at most FE_SAFE_TEXT_MAX characters (an
+ * LS-DYNA title card is 80 columns); "aems" if nothing is left. */
+#define FE_SAFE_TEXT_MAX 78
+void fe_safe_text(char *out, size_t size, const char *text);
+
 #endif

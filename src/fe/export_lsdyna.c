@@ -420,7 +420,9 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     static const char *const time_name[] = {"sec", "sec", "ms", "sec"};
     static const char *const mass_name[] = {"kg", "kg", "kg", "mtrc_ton"};
     int bad = 0;
-    rc = aems_template_set(v, "title", d.in->title);
+    char title[FE_SAFE_TEXT_MAX + 1];
+    fe_safe_text(title, sizeof title, d.in->title);
+    rc = aems_template_set(v, "title", title);
     rc |= aems_template_set(v, "units_name", d.u.name);
     rc |= aems_template_set(v, "units_description", d.u.description);
     rc |= set_text(v, "units_length", len_name[us]);

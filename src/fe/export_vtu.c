@@ -147,12 +147,14 @@ static int write_grid(vtu *v, const aems_mesh *m, const aems_unit_scale *u)
     rc |= xmlTextWriterWriteAttribute(w, BAD_CAST "version", BAD_CAST "1.0");
     rc |= xmlTextWriterWriteAttribute(w, BAD_CAST "byte_order", BAD_CAST "LittleEndian");
     rc |= xmlTextWriterWriteAttribute(w, BAD_CAST "header_type", BAD_CAST "UInt64");
-    char comment[1024];
+    char comment[1024], safe[FE_SAFE_TEXT_MAX + 1];
+    fe_safe_text(safe, sizeof safe, in->title);
     int off = snprintf(comment, sizeof comment, " aems FE model '%s', units %s; member_index:",
-                       in->title, u->name);
-    for (size_t i = 0; i < in->n_members && off < 900; i++)
-        off += snprintf(comment + off, sizeof comment - (size_t)off, " %zu=%s", i,
-                        in->member[i].name);
+                       safe, u->name);
+    for (size_t i = 0; i < in->n_members && off < 900; i++) {
+        fe_safe_text(safe, sizeof safe, in->member[i].name);
+        off += snprintf(comment + off, sizeof comment - (size_t)off, " %zu=%s", i, safe);
+    }
     snprintf(comment + off, sizeof comment - (size_t)off, " -1=bumper; region 0 = rigid ");
     rc |= xmlTextWriterWriteComment(w, BAD_CAST comment);
     rc |= xmlTextWriterStartElement(w, BAD_CAST "UnstructuredGrid");

@@ -1,6 +1,7 @@
 /* layout.c — vehicle layouts (docs/layout-format.md) read from XML with libxml2. The parser
  * is run without network access, entity substitution, DTD loading or XInclude, and a
  * document with a DOCTYPE is refused, so a layout file can never pull in other content. */
+#include "file_read.h"
 #include "aems/layout.h"
 
 #include <errno.h>
@@ -294,19 +295,21 @@ int aems_layout_read_memory(const char *data, size_t size, const char *name, aem
 
 int aems_layout_read_file(const char *path, aems_layout *out, aems_error *err)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return aems_error_at(err, AEMS_EIO, path, 0, "cannot read: %s", strerror(errno));
-    char *buf = malloc((1u << 20) + 1);
-    if (!buf) {
-        fclose(f);
-        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);
+    /* a regular file of at most 1 MiB, never blocking on a FIFO (file_read.h) */
+    const size_t max = 1u << 20;
+    char *buf;
+    size_t n;
+    aems_read_info info;
+    aems_read_status st = aems_file_read(path, max, &buf, &n, &info);
+    if (st != AEMS_READ_OK) {
+        char why[160];
+        aems_read_reason(st, &info, max, why, sizeof why);
+        if (st == AEMS_READ_CANNOT_OPEN)
+            snprintf(why, sizeof why, "cannot read: %s", strerror(info.errnum));
+        return aems_error_at(err, st == AEMS_READ_NO_MEMORY ? AEMS_ENOMEM : AEMS_EIO, path, 0,
+                             "%s", why);
     }
-    size_t n = fread(buf, 1, (1u << 20) + 1, f);
-    int bad = ferror(f);
-    fclose(f);
-    int rc = bad ? aems_error_at(err, AEMS_EIO, path, 0, "read error")
-                 : aems_layout_read_memory(buf, n, path, out, err);
+    int rc = aems_layout_read_memory(buf, n, path, out, err);
     free(buf);
     return rc;
 }

@@ -43,10 +43,22 @@ void aems_mesh_free(aems_mesh *m)
 
 /* Number of elements over a length for a target size: the fewest that keep each element no
  * longer than `size` (a tolerance keeps exact multiples exact). */
+#define AEMS_MESH_MAX_DIVISIONS 1000000
 static int divisions(double len, double size)
 {
     double n = ceil(len / size - 1e-9);
     return n < 1 ? 1 : (int)n;
+}
+
+/* The element count a length needs, checked in double before any cast to int (issue 12,
+ * F16: a member 1e-12 m long made 8.85e10 divisions across a section, an int overflow):
+ * NaN or more than AEMS_MESH_MAX_DIVISIONS is -1, for the caller to refuse by name. */
+static int checked_divisions(double len, double size)
+{
+    double n = ceil(len / size - 1e-9);
+    if (!(n <= AEMS_MESH_MAX_DIVISIONS))
+        return -1;
+    return divisions(len, size);
 }
 
 /* Check the design against the layout: every segment names a design member of the same
@@ -139,13 +151,26 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
         const aems_fe_member *m0 = &in->member[aems_fe_input_find(in, tu->segment[0].member)];
         /* One section grid per tube (rings of equal n_circ), sized on its thickest member. */
         double tmax = 0, lmin = INFINITY;
+        const char *shortest = m0->name;
         for (size_t s = 0; s < tu->n_segments; s++) {
             const aems_fe_member *mb = &in->member[aems_fe_input_find(in, tu->segment[s].member)];
             tmax = fmax(tmax, mb->t_m);
+            if (mb->l_m < lmin)
+                shortest = mb->name;
             lmin = fmin(lmin, mb->l_m);
         }
         double eff = fmin(fmin(size, lmin), fmin(m0->b_m - tmax, m0->h_m - tmax));
-        int nb = divisions(m0->b_m - tmax, eff), nh = divisions(m0->h_m - tmax, eff);
+        int nb = checked_divisions(m0->b_m - tmax, eff), nh = checked_divisions(m0->h_m - tmax, eff);
+        if (nb < 0 || nh < 0) {
+            free(m);
+            return aems_error_set(err, AEMS_EINVAL,
+                                  "member %s: l = %g m is the shortest of tube %s and sets its "
+                                  "element size; its section (%g x %g m) would need %.3g x %.3g "
+                                  "elements (at most %d each way): make the member longer",
+                                  shortest, lmin, tu->name, m0->b_m, m0->h_m,
+                                  ceil((m0->b_m - tmax) / eff), ceil((m0->h_m - tmax) / eff),
+                                  AEMS_MESH_MAX_DIVISIONS);
+        }
         for (int inst = 0; inst < (tu->mirror ? 2 : 1); inst++) {
             double yc = inst ? -tu->y_m : tu->y_m;
             double x = in->gap_m;
@@ -175,7 +200,15 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
                 p->nb = nb;
                 p->nh = nh;
                 p->n_circ = 2 * (nb + nh);
-                p->n_rows = divisions(mb->l_m, eff);
+                p->n_rows = checked_divisions(mb->l_m, eff);
+                if (p->n_rows < 0) {
+                    free(m);
+                    return aems_error_set(err, AEMS_EINVAL,
+                                          "member %s: l = %g m at element size %g m would need "
+                                          "%.3g rows of elements (at most %d)", mb->name,
+                                          mb->l_m, eff, ceil(mb->l_m / eff),
+                                          AEMS_MESH_MAX_DIVISIONS);
+                }
                 p->x0_m = x;
                 p->x1_m = x + mb->l_m;
                 p->yc_m = yc;
@@ -232,8 +265,16 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
         p->tube = -1;
         p->region = 0;
         p->thickness_m = layout->bumper_thickness_m;
-        p->nb = divisions(w, eff);
-        p->n_rows = divisions(h, eff);
+        p->nb = checked_divisions(w, eff);
+        p->n_rows = checked_divisions(h, eff);
+        if (p->nb < 0 || p->n_rows < 0) {
+            free(m);
+            return aems_error_set(err, AEMS_EINVAL,
+                                  "layout %s: the bumper (%g x %g m) at element size %g m would "
+                                  "need %.3g x %.3g elements (at most %d each way)",
+                                  layout->name, w, h, eff, ceil(w / eff), ceil(h / eff),
+                                  AEMS_MESH_MAX_DIVISIONS);
+        }
         p->x0_m = p->x1_m = in->gap_m;
         p->yc_m = (ymin + ymax) / 2;
         p->zc_m = (zmin + zmax) / 2;

@@ -187,6 +187,8 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
 }
 
 /* Stage 6: the implicit shell mesh on the design's layout and the mass balance (Table 3). */
+static int member_line(const aems_design *d, const char *msg);
+
 static int build_mesh(aems_pipeline_result *r, aems_error *err)
 {
     aems_error e;
@@ -203,6 +205,7 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
         stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_BLOCKED, "not written: the mesh failed");
         r->verdict_pass = 0;
         snprintf(r->verdict, sizeof r->verdict, "FAIL: FE model: %.900s", e.message);
+        r->error_line = member_line(&r->design, e.message); /* "member k1p: ..." */
         if (err)
             *err = e;
         return rc;

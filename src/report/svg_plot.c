@@ -3,6 +3,7 @@
  * Numbers in attributes use fixed formats ("%.2f" for coordinates, "%g" for tick labels). */
 #include "svg_plot.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -77,29 +78,77 @@ static xmlNodePtr svg_root(const char *id, const char *cls, const char *title)
 /* A "nice" tick step for a range: 1, 2 or 5 times a power of ten, about 5 ticks. */
 static double tick_step(double lo, double hi)
 {
-    double range = hi - lo;
-    if (!(range > 0))
+    double half = hi / 2 - lo / 2; /* halves: hi - lo overflows for -1e308 .. 1e308 */
+    if (!(half > 0) || !isfinite(half))
         return 1.0;
-    double raw = range / 5.0;
+    double raw = half / 2.5; /* (hi - lo) / 5, the same double when hi - lo is finite */
     double p = pow(10.0, floor(log10(raw)));
     double f = raw / p;
     return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
 }
 
-static void nice_range(double *lo, double *hi)
+/* Widen [*lo, *hi] around its middle by d each side, staying finite (near DBL_MAX the side
+ * that would overflow is kept and the other moves twice as far). */
+static void widen(double *lo, double *hi, double d)
 {
-    if (!isfinite(*lo) || !isfinite(*hi)) {
+    double l = *lo - d, h = *hi + d;
+    if (!isfinite(h)) {
+        h = *hi;
+        l = *lo - 2 * d;
+    } else if (!isfinite(l)) {
+        l = *lo;
+        h = *hi + 2 * d;
+    }
+    *lo = l;
+    *hi = h;
+}
+
+/* A usable axis range: finite, lo < hi and the difference resolvable by doubles (a range of
+ * one value, 1e17 ± 0.5 or NaN is widened by 10 % of the value, or set to 0..1). */
+static void usable_range(double *lo, double *hi)
+{
+    if (!isfinite(*lo) || !isfinite(*hi) || *hi < *lo) {
         *lo = 0;
         *hi = 1;
     }
-    if (*hi - *lo < 1e-12 * (fabs(*hi) + fabs(*lo)) || *hi == *lo) {
-        double d = fabs(*hi) > 0 ? 0.1 * fabs(*hi) : 1.0;
-        *lo -= d;
-        *hi += d;
+    if (*hi - *lo < 1e-12 * (fabs(*hi) + fabs(*lo)) || *hi == *lo ||
+        !(*hi / 2 - *lo / 2 >= DBL_MIN)) { /* (a subnormal range halves to 0) */
+        double d = 0.1 * fmax(fabs(*hi), fabs(*lo));
+        widen(lo, hi, d >= DBL_MIN ? d : 1.0);
     }
+}
+
+static void nice_range(double *lo, double *hi)
+{
+    usable_range(lo, hi);
     double s = tick_step(*lo, *hi);
-    *lo = floor(*lo / s + 1e-9) * s;
-    *hi = ceil(*hi / s - 1e-9) * s;
+    double l = floor(*lo / s + 1e-9) * s, h = ceil(*hi / s - 1e-9) * s;
+    if (isfinite(l) && isfinite(h) && l < h) {
+        *lo = l;
+        *hi = h;
+    }
+}
+
+#define TICKS_MAX 24
+/* The tick values of [lo, hi] (multiples of the step, each a distinct double), at most
+ * TICKS_MAX of them: a counted loop, never `v += step` (a step below the spacing of doubles
+ * at v would never end). A range the step cannot divide gets its two ends. */
+static size_t ticks(double lo, double hi, double step, double *v)
+{
+    double k0 = ceil(lo / step - 1e-9), k1 = floor(hi / step + 1e-9);
+    size_t n = 0;
+    if (step > 0 && isfinite(k0) && isfinite(k1) && k1 >= k0 && k1 - k0 < TICKS_MAX)
+        for (int i = 0; i <= (int)(k1 - k0); i++) {
+            double t = (k0 + i) * step;
+            if (n == 0 || t > v[n - 1])
+                v[n++] = t;
+        }
+    if (n < 2) {
+        v[0] = lo;
+        v[1] = hi;
+        n = hi > lo ? 2 : 1;
+    }
+    return n;
 }
 
 /* tick label: %g of the value rounded to the step, no "-0" */
@@ -118,12 +167,13 @@ typedef struct frame {
 
 static double fx(const frame *f, double x)
 {
-    return f->px0 + (x - f->x0) / (f->x1 - f->x0) * (f->px1 - f->px0);
+    /* in halves, so that no difference of finite doubles overflows (same ratio) */
+    return f->px0 + (x / 2 - f->x0 / 2) / (f->x1 / 2 - f->x0 / 2) * (f->px1 - f->px0);
 }
 
 static double fy(const frame *f, double y)
 {
-    return f->py1 - (y - f->y0) / (f->y1 - f->y0) * (f->py1 - f->py0);
+    return f->py1 - (y / 2 - f->y0 / 2) / (f->y1 / 2 - f->y0 / 2) * (f->py1 - f->py0);
 }
 
 /* Axes box, ticks, grid lines and the two axis labels. */
@@ -140,8 +190,10 @@ static void axes(xmlNodePtr svg, const frame *f, const char *xlabel, const char 
     attr(box, "fill", "none");
     attr(box, "stroke", "#444");
     char lab[64];
-    double sx = tick_step(f->x0, f->x1);
-    for (double v = ceil(f->x0 / sx - 1e-9) * sx; v <= f->x1 + 1e-9 * sx; v += sx) {
+    double sx = tick_step(f->x0, f->x1), tv[TICKS_MAX];
+    size_t nt = ticks(f->x0, f->x1, sx, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k];
         double px = fx(f, v);
         if (grid) {
             xmlNodePtr l = el(g, "line");
@@ -155,7 +207,9 @@ static void axes(xmlNodePtr svg, const frame *f, const char *xlabel, const char 
         text(g, px, f->py1 + 16, "middle", "tick", lab);
     }
     double sy = tick_step(f->y0, f->y1);
-    for (double v = ceil(f->y0 / sy - 1e-9) * sy; v <= f->y1 + 1e-9 * sy; v += sy) {
+    nt = ticks(f->y0, f->y1, sy, tv);
+    for (size_t k = 0; k < nt; k++) {
+        double v = tv[k];
         double py = fy(f, v);
         if (grid) {
             xmlNodePtr l = el(g, "line");
@@ -251,6 +305,7 @@ xmlNodePtr aems_svg_line_plot(const aems_plot *p)
     }
     if (f.x1 <= f.x0)
         f.x1 = f.x0 + 1;
+    usable_range(&f.x0, &f.x1); /* 1e17 + 1 is 1e17 */
     nice_range(&f.y0, &f.y1);
     double bx, by, bw, bh;
     if (legend_place(p, &f, &bx, &by, &bw, &bh) > 0) {
@@ -372,8 +427,17 @@ xmlNodePtr aems_svg_map(const aems_plot_map *m)
     /* cell edges halfway between axis values */
     double dx = m->nx > 1 ? (m->x[m->nx - 1] - m->x[0]) / (double)(m->nx - 1) : 1.0;
     double dy = m->ny > 1 ? (m->y[m->ny - 1] - m->y[0]) / (double)(m->ny - 1) : 1.0;
-    frame f = {m->x[0] - dx / 2, m->x[m->nx - 1] + dx / 2, m->y[0] - dy / 2,
-               m->y[m->ny - 1] + dy / 2, ML, W - MR - legend_w, MT, H - MB};
+    /* (an axis from -1e308 to 1e308 overflows dx and the edges: they stop at DBL_MAX) */
+    frame f = {fmax(-DBL_MAX, m->x[0] - dx / 2), fmin(DBL_MAX, m->x[m->nx - 1] + dx / 2),
+               fmax(-DBL_MAX, m->y[0] - dy / 2), fmin(DBL_MAX, m->y[m->ny - 1] + dy / 2),
+               ML, W - MR - legend_w, MT, H - MB};
+    /* one cell at 1e17: 1e17 ± 0.5 is one double; widen to a drawable range */
+    usable_range(&f.x0, &f.x1);
+    usable_range(&f.y0, &f.y1);
+    if (m->x[0] + dx / 2 == m->x[0])
+        dx = f.x1 - f.x0;
+    if (m->y[0] + dy / 2 == m->y[0])
+        dy = f.y1 - f.y0;
     double vmin = INFINITY, vmax = -INFINITY;
     for (size_t i = 0; i < m->nx * m->ny; i++)
         if (isfinite(m->value[i])) {
@@ -386,8 +450,13 @@ xmlNodePtr aems_svg_map(const aems_plot_map *m)
     for (size_t iy = 0; iy < m->ny; iy++)
         for (size_t ix = 0; ix < m->nx; ix++) {
             double v = m->value[iy * m->nx + ix];
-            double x0 = fx(&f, m->x[ix] - dx / 2), x1 = fx(&f, m->x[ix] + dx / 2);
-            double y0 = fy(&f, m->y[iy] + dy / 2), y1 = fy(&f, m->y[iy] - dy / 2);
+            if (!isfinite(m->x[ix]) || !isfinite(m->y[iy]))
+                continue; /* a cell at no place */
+            /* the cell's edges, inside the frame (x + dx/2 overflows near DBL_MAX) */
+            double x0 = fx(&f, fmax(f.x0, m->x[ix] - dx / 2));
+            double x1 = fx(&f, fmin(f.x1, m->x[ix] + dx / 2));
+            double y0 = fy(&f, fmin(f.y1, m->y[iy] + dy / 2));
+            double y1 = fy(&f, fmax(f.y0, m->y[iy] - dy / 2));
             xmlNodePtr r = el(cells, "rect");
             attr(r, "class", "cell");
             attrf(r, "x", "%.2f", x0);
@@ -411,7 +480,8 @@ xmlNodePtr aems_svg_map(const aems_plot_map *m)
         }
     axes(svg, &f, m->xlabel, m->ylabel, 0);
     if (m->mark_ix >= 0 && m->mark_iy >= 0 && (size_t)m->mark_ix < m->nx &&
-        (size_t)m->mark_iy < m->ny) {
+        (size_t)m->mark_iy < m->ny && isfinite(m->x[m->mark_ix]) &&
+        isfinite(m->y[m->mark_iy])) {
         double px = fx(&f, m->x[m->mark_ix]), py = fy(&f, m->y[m->mark_iy]);
         xmlNodePtr c = el(svg, "circle");
         attr(c, "class", "chosen");

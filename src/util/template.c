@@ -1,6 +1,7 @@
 /* template.c — the deck template engine (include/aems/template.h): templates hold the
  * control cards and output requests of a deck, with named placeholders {{name}} filled by the
  * exporters, so that an analyst edits a control card without recompiling. */
+#include "file_read.h"
 #include "aems/template.h"
 
 #include <errno.h>
@@ -145,30 +146,32 @@ int aems_template_load(const char *dir, const char *rel, aems_template *out, aem
         out->size = f->size;
         return AEMS_OK;
     }
-    FILE *fp = fopen(out->name, "rb");
-    if (!fp) {
-        int rc = aems_error_at(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO, out->name, 0,
-                                "template missing or unreadable: %s",
-                                strerror(errno));
+    /* a regular file of at most 4 MiB, never blocking on a FIFO (file_read.h) */
+    aems_read_info info;
+    aems_read_status st = aems_file_read(out->name, TEMPLATE_MAX_BYTES, &out->text, &out->size,
+                                         &info);
+    if (st != AEMS_READ_OK) {
+        char why[160];
+        int code = AEMS_EIO;
+        if (st == AEMS_READ_CANNOT_OPEN) {
+            snprintf(why, sizeof why, "template missing or unreadable: %s",
+                     strerror(info.errnum));
+            code = info.errnum == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO;
+        } else if (st == AEMS_READ_TOO_LARGE) {
+            snprintf(why, sizeof why, "template larger than 4 MiB");
+            code = AEMS_EPARSE;
+        } else {
+            char r[140];
+            aems_read_reason(st, &info, TEMPLATE_MAX_BYTES, r, sizeof r);
+            snprintf(why, sizeof why, "template %s", r);
+            code = st == AEMS_READ_NO_MEMORY    ? AEMS_ENOMEM
+                   : st == AEMS_READ_NOT_REGULAR ? AEMS_EINVAL /* a bad argument: exit 2 */
+                                                 : AEMS_EIO;
+        }
+        int rc = aems_error_at(err, code, out->name, 0, "%s", why);
         aems_template_release(out);
         return rc;
     }
-    out->text = malloc(TEMPLATE_MAX_BYTES + 1);
-    if (!out->text) {
-        fclose(fp);
-        aems_template_release(out);
-        return aems_error_set(err, AEMS_ENOMEM, "template %s: out of memory", rel);
-    }
-    out->size = fread(out->text, 1, TEMPLATE_MAX_BYTES + 1, fp);
-    int bad = ferror(fp);
-    fclose(fp);
-    if (bad || out->size > TEMPLATE_MAX_BYTES) {
-        int rc = aems_error_at(err, bad ? AEMS_EIO : AEMS_EPARSE, out->name, 0, "template %s",
-                                bad ? "read error" : "larger than 4 MiB");
-        aems_template_release(out);
-        return rc;
-    }
-    out->text[out->size] = '\0';
     return AEMS_OK;
 }
 

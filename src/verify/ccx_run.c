@@ -1,6 +1,7 @@
 /* ccx_run.c — running CalculiX ccx 2.20 and reading what it prints (include/aems/verify.h):
  * find ccx on PATH, run one job in its folder, decide whether the run can be trusted, parse
  * the TOTALS=ONLY blocks of its .dat file. */
+#include "file_read.h"
 #include "aems/io.h"
 #include "aems/verify.h"
 
@@ -254,47 +255,27 @@ int aems_ccx_find(char *path, size_t size, aems_error *err)
                           "CalculiX 'ccx' not found on PATH; " CCX_INSTALL_HINT);
 }
 
-/* Read a whole file; *size_out = -1 when it does not exist. */
+/* ccx's .dat of a verification deck is a few MB at most */
+#define CCX_DAT_MAX (256u << 20)
+
+/* Read a whole file (aems_file_read: a regular file of at most CCX_DAT_MAX bytes);
+ * *size_out = -1 when it does not exist. */
 static int read_file(const char *path, char **data, long *size_out, aems_error *err)
 {
-    *data = NULL;
+    size_t len;
+    aems_read_info info;
     *size_out = -1;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        if (errno == ENOENT)
-            return AEMS_OK;
-        return aems_error_set(err, AEMS_EIO, "%s: %s", path, strerror(errno));
+    aems_read_status st = aems_file_read(path, CCX_DAT_MAX, data, &len, &info);
+    if (st == AEMS_READ_OK) {
+        *size_out = (long)len;
+        return AEMS_OK;
     }
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap + 1);
-    if (!buf) {
-        fclose(f);
-        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);
-    }
-    size_t got;
-    while ((got = fread(buf + n, 1, cap - n, f)) > 0) {
-        n += got;
-        if (n == cap) {
-            char *g = realloc(buf, 2 * cap + 1);
-            if (!g) {
-                free(buf);
-                fclose(f);
-                return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);
-            }
-            buf = g;
-            cap *= 2;
-        }
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        free(buf);
-        return aems_error_set(err, AEMS_EIO, "%s: read error", path);
-    }
-    buf[n] = '\0';
-    *data = buf;
-    *size_out = (long)n;
-    return AEMS_OK;
+    if (st == AEMS_READ_CANNOT_OPEN && info.errnum == ENOENT)
+        return AEMS_OK;
+    char why[160];
+    aems_read_reason(st, &info, CCX_DAT_MAX, why, sizeof why);
+    return aems_error_set(err, st == AEMS_READ_NO_MEMORY ? AEMS_ENOMEM : AEMS_EIO, "%s: %s",
+                          path, why);
 }
 
 /* Run ccx -i job in dir; collect its merged stdout and stderr; *exit_status is its exit

@@ -11,40 +11,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Read a whole text file; AEMS_ENOTFOUND when it does not exist. */
+#include "file_read.h"
+
+/* The manifest is small: a bigger file is not one (and /dev/zero is not read forever). */
+#define MANIFEST_MAX (1u << 20)
+
+/* Read a whole text file (aems_file_read: regular files only, at most MANIFEST_MAX bytes,
+ * never blocking on a FIFO); AEMS_ENOTFOUND when it does not exist. */
 static int slurp(const char *path, char **out, aems_error *err)
 {
-    *out = NULL;
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return aems_error_set(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO, "%s: %s", path,
-                              strerror(errno));
-    size_t cap = 8192, n = 0, got;
-    char *buf = malloc(cap + 1);
-    while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
-        n += got;
-        if (n == cap) {
-            char *g = realloc(buf, 2 * cap + 1);
-            if (!g) {
-                free(buf);
-                buf = NULL;
-                break;
-            }
-            buf = g;
-            cap *= 2;
-        }
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (!buf)
-        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", path);
-    if (bad) {
-        free(buf);
-        return aems_error_set(err, AEMS_EIO, "%s: read error", path);
-    }
-    buf[n] = '\0';
-    *out = buf;
-    return AEMS_OK;
+    size_t len;
+    aems_read_info info;
+    aems_read_status st = aems_file_read(path, MANIFEST_MAX, out, &len, &info);
+    if (st == AEMS_READ_OK)
+        return AEMS_OK;
+    if (st == AEMS_READ_CANNOT_OPEN && info.errnum == ENOENT)
+        return aems_error_set(err, AEMS_ENOTFOUND, "%s: %s", path, strerror(ENOENT));
+    char why[160];
+    aems_read_reason(st, &info, MANIFEST_MAX, why, sizeof why);
+    /* a FIFO, a device or a huge file is a bad argument (exit 2), not a fault of aems */
+    int code = st == AEMS_READ_NO_MEMORY                                    ? AEMS_ENOMEM
+               : st == AEMS_READ_NOT_REGULAR || st == AEMS_READ_TOO_LARGE ? AEMS_EINVAL
+                                                                            : AEMS_EIO;
+    return aems_error_set(err, code, "%s: %s", path, why);
 }
 
 /* A positive finite number field of a manifest object. */
