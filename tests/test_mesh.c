@@ -297,6 +297,28 @@ static void test_design_layout_mismatch(void **state)
     assert_non_null(strstr(errtext(&err), "k1p"));
 }
 
+/* F16 (issue 12): a member of 1e-12 m sets a tube's element size and asked for 8.85e10
+ * divisions across the section, cast to int (UBSan float-cast-overflow, a broken mesh):
+ * refused in double, naming the member. */
+static void test_tiny_member_refused(void **state)
+{
+    (void)state;
+    aems_fe_input in;
+    aems_layout l;
+    aems_error err;
+    aems_mesh *m = NULL;
+    aems_fe_input_default(&in);
+    assert_int_equal(aems_layout_builtin("front-half", &l, &err), AEMS_OK);
+    in.member[0].l_m = 1e-12;
+    assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
+    assert_null(m);
+    if (strncmp(err.message, "member k1p: l = 1e-12 m is the shortest of tube", 47) != 0)
+        fail_msg("message: %s", err.message);
+    in.member[0].l_m = 1e-300;
+    assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
+    assert_non_null(strstr(err.message, "8.85e+298"));
+}
+
 static int parse(const char *xml, aems_layout *l, aems_error *err)
 {
     return aems_layout_read_memory(xml, strlen(xml), "t.xml", l, err);
@@ -341,6 +363,17 @@ static void test_layout_xml(void **state)
          "region=\"1\"/></tube>\n<bumper thickness=\"0\"/></aems-layout>",
          "t.xml:3: error: <bumper>: thickness 0 m must be > 0, margin 0 m >= 0"},
         {"<aems-layout name=\"a\">\n</aems-layout>", "t.xml:1: error: <aems-layout> holds no <tube>"},
+        /* names become deck labels and set names: a newline or a leading '*' would start
+         * a keyword line, a comma split an Abaqus parameter (issue 12) */
+        {"<aems-layout name=\"a\">\n<tube name=\"t&#10;*END\" y=\"0\" z=\"0\"><member "
+         "name=\"k1p\" region=\"1\"/></tube></aems-layout>",
+         "t.xml:2: error: <tube name>: character 2 is not allowed in a name"},
+        {"<aems-layout name=\"a\">\n<tube name=\"t\" y=\"0\" z=\"0\">\n<member "
+         "name=\"*END\" region=\"1\"/></tube></aems-layout>",
+         "t.xml:3: error: <member name>: character 1 is not allowed in a name"},
+        {"<aems-layout name=\"a,b\">\n<tube name=\"t\" y=\"0\" z=\"0\"><member "
+         "name=\"k1p\" region=\"1\"/></tube></aems-layout>",
+         "t.xml:1: error: <aems-layout name>: character 2 is not allowed in a name"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         assert_int_equal(parse(bad[i].xml, &l, &err), AEMS_EPARSE);
@@ -392,6 +425,7 @@ int main(void)
         cmocka_unit_test(test_mass_balance),       cmocka_unit_test(test_mass_excess),
         cmocka_unit_test(test_design_layout_mismatch), cmocka_unit_test(test_layout_xml),
         cmocka_unit_test(test_million_elements),   cmocka_unit_test(test_units),
+        cmocka_unit_test(test_tiny_member_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -64,6 +64,24 @@ static int attr_string(const char *file, xmlNode *e, const char *name, int requi
     return AEMS_OK;
 }
 
+/* A name attribute (required): as the design file's schema has it, a letter, then letters,
+ * digits, '_' or '-'. Names become part labels and set names in the decks, where a newline,
+ * a comma or a leading '*' would start a card or split a parameter (issue 12). */
+static int attr_name(const char *file, xmlNode *e, char *buf, size_t size, aems_error *err)
+{
+    int rc = attr_string(file, e, "name", 1, buf, size, err);
+    for (size_t i = 0; rc == AEMS_OK && buf[i]; i++) {
+        unsigned char c = (unsigned char)buf[i];
+        int letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
+        if (!letter && (i == 0 || !((c >= '0' && c <= '9') || c == '_' || c == '-')))
+            rc = aems_error_set(err, AEMS_EPARSE,
+                                "%s:%ld: error: <%s name>: character %zu is not allowed in a "
+                                "name (a letter, then letters, digits, '_' or '-')", file,
+                                (long)xmlGetLineNo(e), (const char *)e->name, i + 1);
+    }
+    return rc;
+}
+
 /* Reject attributes not in the NULL-terminated list `allowed` (catches misspellings). */
 static int attrs_known(const char *file, xmlNode *e, const char *const *allowed, aems_error *err)
 {
@@ -106,8 +124,7 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
     static const char *const ta[] = {"name", "y", "z", "mirror", NULL};
     static const char *const ma[] = {"name", "region", NULL};
     int rc;
-    if ((rc = attrs_known(file, e, ta, err)) || (rc = attr_string(file, e, "name", 1, t->name,
-                                                                  sizeof t->name, err)) ||
+    if ((rc = attrs_known(file, e, ta, err)) || (rc = attr_name(file, e, t->name, sizeof t->name, err)) ||
         (rc = attr_double(file, e, "y", 1, &t->y_m, err)) ||
         (rc = attr_double(file, e, "z", 1, &t->z_m, err)) ||
         (rc = attr_bool(file, e, "mirror", &t->mirror, err)))
@@ -124,7 +141,7 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
         aems_layout_segment *s = &t->segment[t->n_segments];
         double region = 0;
         if ((rc = attrs_known(file, c, ma, err)) ||
-            (rc = attr_string(file, c, "name", 1, s->member, sizeof s->member, err)) ||
+            (rc = attr_name(file, c, s->member, sizeof s->member, err)) ||
             (rc = attr_double(file, c, "region", 1, &region, err)))
             return rc;
         if (region != 1 && region != 2)
@@ -164,7 +181,7 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
     int rc;
     char version[8] = "1";
     if ((rc = attrs_known(file, root, ra, err)) ||
-        (rc = attr_string(file, root, "name", 1, l->name, sizeof l->name, err)) ||
+        (rc = attr_name(file, root, l->name, sizeof l->name, err)) ||
         (rc = attr_string(file, root, "version", 0, version, sizeof version, err)))
         return rc;
     if (strcmp(version, "1"))
