@@ -31,4 +31,10 @@ check '$ comment' 'comment'
 check '  *KEYWORD x' 'KEYWORD x'
 check 'crash--test' 'crash-_test'
 check '***' 'aems'
+# the Markdown report shows a title as text, never as HTML
+sed 's|<title>Paper validation case (Tables 4 and 5)</title>|<title>\&lt;script\&gt;x\&lt;/script\&gt; \&amp;amp;</title>|' \
+  examples/paper-validation.xml >"$d/h.xml"
+rm -rf "$d/out"; "$AEMS" run "$d/h.xml" -o "$d/out" >/dev/null 2>"$d/e" || fail "html title: $(cat "$d/e")"
+[ "$(head -n 1 "$d/out/report.md")" = "# aems report: &lt;script&gt;x&lt;/script&gt; &amp;amp;" ] ||
+  fail "report.md title: $(head -n 1 "$d/out/report.md")"
 echo "t_deck_title: ok"

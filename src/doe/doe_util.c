@@ -3,23 +3,31 @@
 #include "doe_internal.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <libxml/parser.h>
 
 #include "aems/doe.h"
+#include "aems/design.h"
 #include "aems/io.h"
+#include "file_read.h"
 
 xmlDocPtr doe_read_doc(const char *path, aems_error *err)
 {
-    xmlDocPtr doc = xmlReadFile(path, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
-                                                XML_PARSE_NOWARNING);
+    /* through aems_file_read, as the loader reads it: a regular file of at most
+     * AEMS_DESIGN_FILE_MAX bytes (the file could have been swapped for a FIFO since) */
+    char *buf;
+    size_t len;
+    aems_read_info info;
+    xmlDocPtr doc = NULL;
+    if (aems_file_read(path, AEMS_DESIGN_FILE_MAX, &buf, &len, &info) == AEMS_READ_OK) {
+        doc = xmlReadMemory(buf, (int)len, path, NULL,
+                            XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+        free(buf);
+    }
     if (!doc)
         aems_error_set(err, AEMS_EPARSE, "%s: error: cannot parse the design file again",
                        path);
@@ -41,33 +49,20 @@ void doe_point_folder(long id, char *buf, size_t size)
 
 cJSON *doe_read_json(const char *path, aems_error *err)
 {
-    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0)
-        return aems_error_set(err, errno == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO,
-                              "%s: error: cannot open: %s", path, strerror(errno)),
+    char *buf;
+    size_t len;
+    aems_read_info info;
+    aems_read_status st = aems_file_read(path, DOE_JSON_MAX, &buf, &len, &info);
+    if (st == AEMS_READ_CANNOT_OPEN)
+        return aems_error_set(err, info.errnum == ENOENT ? AEMS_ENOTFOUND : AEMS_EIO,
+                              "%s: error: cannot open: %s", path, strerror(info.errnum)),
                NULL;
-    struct stat st;
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size > (off_t)DOE_JSON_MAX) {
-        close(fd);
+    if (st == AEMS_READ_NOT_REGULAR || st == AEMS_READ_TOO_LARGE)
         return aems_error_set(err, AEMS_EIO, "%s: error: not a regular file of at most %u "
                               "bytes", path, DOE_JSON_MAX),
                NULL;
-    }
-    size_t len = (size_t)st.st_size;
-    char *buf = malloc(len + 1);
-    size_t got = 0;
-    while (buf && got < len) {
-        ssize_t k = read(fd, buf + got, len - got);
-        if (k <= 0)
-            break;
-        got += (size_t)k;
-    }
-    close(fd);
-    if (!buf || got != len) {
-        free(buf);
+    if (st != AEMS_READ_OK)
         return aems_error_set(err, AEMS_EIO, "%s: error: read failed", path), NULL;
-    }
-    buf[len] = 0;
     cJSON *root = cJSON_ParseWithLength(buf, len);
     free(buf);
     if (!root)

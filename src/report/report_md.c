@@ -76,8 +76,18 @@ int aems_report_markdown(const aems_pipeline_result *r, char **out, size_t *len,
     if (missing)
         snprintf(note, sizeof note, "\n> %d stage(s) are not in this build and are marked "
                  "*missing* below; their results are absent, not estimated.\n", missing);
-    char title[AEMS_DESIGN_TEXT_MAX + 32];
-    snprintf(title, sizeof title, "aems report: %s", r->design.title);
+    /* the title is the user's text: '<', '>' and '&' as entities, so that a title such as
+     * "<script>" is shown, not rendered as HTML by a Markdown viewer */
+    char title[6 * AEMS_DESIGN_TEXT_MAX + 32];
+    size_t o = (size_t)snprintf(title, sizeof title, "aems report: ");
+    for (const char *c = r->design.title; *c && o + 6 < sizeof title; c++) {
+        const char *ent = *c == '<' ? "&lt;" : *c == '>' ? "&gt;" : *c == '&' ? "&amp;" : NULL;
+        if (ent)
+            o += (size_t)snprintf(title + o, sizeof title - o, "%s", ent);
+        else
+            title[o++] = *c;
+    }
+    title[o] = '\0';
     md_ctx c = {t};
     char *buf = NULL;
     size_t n = 0;
