@@ -314,6 +314,8 @@ static void test_tiny_member_refused(void **state)
     assert_null(m);
     if (strncmp(err.message, "member k1p: l = 1e-12 m is the shortest of tube", 47) != 0)
         fail_msg("message: %s", err.message);
+    assert_int_equal(err.subject_kind, AEMS_SUBJECT_MEMBER); /* the pipeline finds its line */
+    assert_string_equal(err.subject, "k1p");
     in.member[0].l_m = 1e-300;
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
     assert_non_null(strstr(err.message, "8.85e+298"));

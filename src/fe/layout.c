@@ -74,10 +74,9 @@ static int attr_name(const char *file, xmlNode *e, char *buf, size_t size, aems_
         unsigned char c = (unsigned char)buf[i];
         int letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
         if (!letter && (i == 0 || !((c >= '0' && c <= '9') || c == '_' || c == '-')))
-            rc = aems_error_set(err, AEMS_EPARSE,
-                                "%s:%ld: error: <%s name>: character %zu is not allowed in a "
-                                "name (a letter, then letters, digits, '_' or '-')", file,
-                                (long)xmlGetLineNo(e), (const char *)e->name, i + 1);
+            rc = aems_error_at(err, AEMS_EPARSE, file, (long)xmlGetLineNo(e),
+                               "<%s name>: character %zu is not allowed in a name (a letter, "
+                               "then letters, digits, '_' or '-')", (const char *)e->name, i + 1);
     }
     return rc;
 }

@@ -163,13 +163,15 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
         int nb = checked_divisions(m0->b_m - tmax, eff), nh = checked_divisions(m0->h_m - tmax, eff);
         if (nb < 0 || nh < 0) {
             free(m);
-            return aems_error_set(err, AEMS_EINVAL,
+            aems_error_set(err, AEMS_EINVAL,
                                   "member %s: l = %g m is the shortest of tube %s and sets its "
                                   "element size; its section (%g x %g m) would need %.3g x %.3g "
                                   "elements (at most %d each way): make the member longer",
                                   shortest, lmin, tu->name, m0->b_m, m0->h_m,
                                   ceil((m0->b_m - tmax) / eff), ceil((m0->h_m - tmax) / eff),
                                   AEMS_MESH_MAX_DIVISIONS);
+            aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, shortest, "l");
+            return AEMS_EINVAL;
         }
         for (int inst = 0; inst < (tu->mirror ? 2 : 1); inst++) {
             double yc = inst ? -tu->y_m : tu->y_m;
@@ -203,11 +205,13 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
                 p->n_rows = checked_divisions(mb->l_m, eff);
                 if (p->n_rows < 0) {
                     free(m);
-                    return aems_error_set(err, AEMS_EINVAL,
+                    aems_error_set(err, AEMS_EINVAL,
                                           "member %s: l = %g m at element size %g m would need "
                                           "%.3g rows of elements (at most %d)", mb->name,
                                           mb->l_m, eff, ceil(mb->l_m / eff),
                                           AEMS_MESH_MAX_DIVISIONS);
+                    aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, mb->name, "l");
+                    return AEMS_EINVAL;
                 }
                 p->x0_m = x;
                 p->x1_m = x + mb->l_m;

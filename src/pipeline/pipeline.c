@@ -187,7 +187,7 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
 }
 
 /* Stage 6: the implicit shell mesh on the design's layout and the mass balance (Table 3). */
-static int member_line(const aems_design *d, const char *msg);
+static int locate_member(const aems_design *d, aems_error *e);
 
 static int build_mesh(aems_pipeline_result *r, aems_error *err)
 {
@@ -205,7 +205,7 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
         stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_BLOCKED, "not written: the mesh failed");
         r->verdict_pass = 0;
         snprintf(r->verdict, sizeof r->verdict, "FAIL: FE model: %.900s", e.message);
-        r->error_line = member_line(&r->design, e.message); /* "member k1p: ..." */
+        r->error_line = locate_member(&r->design, &e); /* a member too short to mesh */
         if (err)
             *err = e;
         return rc;
