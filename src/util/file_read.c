@@ -9,8 +9,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static const char *type_of(mode_t m)
+const char *aems_file_type_name(unsigned mode)
 {
+    mode_t m = (mode_t)mode;
     if (S_ISDIR(m))
         return "a folder";
     if (S_ISFIFO(m))
@@ -19,7 +20,9 @@ static const char *type_of(mode_t m)
         return "a device";
     if (S_ISSOCK(m))
         return "a socket";
-    return "not a file";
+    if (S_ISLNK(m))
+        return "a symlink";
+    return "a special file";
 }
 
 aems_read_status aems_file_read(const char *path, size_t max, char **data, size_t *len,
@@ -40,7 +43,7 @@ aems_read_status aems_file_read(const char *path, size_t max, char **data, size_
         return AEMS_READ_ERROR;
     }
     if (!S_ISREG(st.st_mode)) {
-        info->type = type_of(st.st_mode);
+        info->type = aems_file_type_name((unsigned)st.st_mode);
         close(fd);
         return AEMS_READ_NOT_REGULAR;
     }

@@ -30,6 +30,10 @@ typedef struct aems_read_info {
 aems_read_status aems_file_read(const char *path, size_t max, char **data, size_t *len,
                                 aems_read_info *info);
 
+/* What a file of st_mode `mode` is, for messages: "a folder", "a FIFO", "a device", "a
+ * socket", "a symlink", "a special file". */
+const char *aems_file_type_name(unsigned mode);
+
 /* "cannot open: REASON", "not a regular file (a FIFO)", "larger than N bytes (M)",
  * "read error: REASON", "out of memory": a reason for a message "PATH: error: ...". */
 void aems_read_reason(aems_read_status st, const aems_read_info *info, size_t max, char *buf,

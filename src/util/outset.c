@@ -19,6 +19,7 @@
  * relative to the folder's descriptor (unlinkat), so a name swapped for a symlink meanwhile
  * cannot redirect the removal. */
 #include "aems/io.h"
+#include "file_read.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -383,19 +384,6 @@ static int cmp_file(const void *a, const void *b)
     return strcmp(((const commit_file *)a)->name, ((const commit_file *)b)->name);
 }
 
-static const char *type_name(mode_t m)
-{
-    if (S_ISDIR(m))
-        return "a folder";
-    if (S_ISFIFO(m))
-        return "a FIFO";
-    if (S_ISCHR(m) || S_ISBLK(m))
-        return "a device";
-    if (S_ISSOCK(m))
-        return "a socket";
-    return "not a regular file";
-}
-
 /* The non-hidden files of the staging folder, sorted, `last` moved to the end. */
 static int list_staging(aems_outset *s, int sfd, const char *last, commit_file **files,
                         size_t *count, aems_error *err)
@@ -500,7 +488,8 @@ int aems_outset_commit(aems_outset *s, const char *last, aems_error *err)
         if (fstatat(ofd, f[i].name, &st, AT_SYMLINK_NOFOLLOW) == 0) {
             if (!S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
                 rc = aems_error_set(err, AEMS_EIO, "%s/%s: cannot replace: it is %s, not a file",
-                                    s->outdir, f[i].name, type_name(st.st_mode));
+                                    s->outdir, f[i].name,
+                                    aems_file_type_name((unsigned)st.st_mode));
                 goto done;
             }
             f[i].existed = 1;
