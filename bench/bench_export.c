@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "aems/pipeline.h"
 #include "aems/export.h"
 #include "aems/layout.h"
 #include "aems/mesh.h"

@@ -22,6 +22,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "aems/pipeline.h"
 #include "aems/lms.h"
 #include "../tests/lms_check.h"
 

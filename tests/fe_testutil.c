@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "aems/pipeline.h"
 #include "aems/layout.h"
 
 char *fe_test_tmpdir(void)

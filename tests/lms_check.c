@@ -1,5 +1,6 @@
 /* lms_check.c — see lms_check.h. */
 #include "lms_check.h"
+#include "aems/pipeline.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -27,7 +27,8 @@ PY
 /usr/bin/python3 -c 'import json,sys; c=json.load(open(sys.argv[1]))["chosen"]; assert (c["r"], c["gamma"]) == (1.6, 1.2), c' "$tmp/sw.json" || fail "aems sweep DESIGN choice"
 printf '<?xml version="1.0"?>\n<aems-design version="1">\n<vehicle/>\n</aems-design>\n' >"$tmp/bad.xml"
 for cmd in lms sweep export; do
-  "$AEMS" $cmd "$tmp/bad.xml" --format all -o "$tmp/x" >/dev/null 2>"$tmp/e"
+  opts=; [ $cmd = export ] && opts="--format all -o $tmp/x"
+  "$AEMS" $cmd "$tmp/bad.xml" $opts >/dev/null 2>"$tmp/e"
   rc=$?
   [ $rc -eq 2 ] || fail "aems $cmd BAD: exit $rc"
   grep -q "bad.xml:3: error: Element 'vehicle'" "$tmp/e" || { cat "$tmp/e"; fail "aems $cmd BAD: message"; }

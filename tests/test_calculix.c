@@ -16,6 +16,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/export.h"
 #include "aems/layout.h"
 #include "aems/mesh.h"

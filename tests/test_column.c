@@ -10,6 +10,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/column.h"
 
 #ifndef M_PI

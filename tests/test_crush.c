@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/column.h"
 #include "aems/crush.h"
 #include "aems/design.h"

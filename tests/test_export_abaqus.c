@@ -57,7 +57,7 @@ static void test_deck(void **state)
         "*ELEMENT, TYPE=MASS, ELSET=ENGINE_MASS\n", "*MASS, ELSET=BODY_MASS\n",
         "*INITIAL CONDITIONS, TYPE=VELOCITY\nALL_NODES, 1, -10000.\n",
         "*SURFACE, TYPE=CYLINDER, NAME=WALL\n", "*RIGID BODY, ANALYTICAL SURFACE=WALL",
-        "*DYNAMIC, EXPLICIT\n, 0.1\n", "*CONTACT\n", "*CONTACT PAIR", "*ENERGY OUTPUT\nALLKE",
+        "*DYNAMIC, EXPLICIT\n, 0.2\n", "*CONTACT\n", "*CONTACT PAIR", "*ENERGY OUTPUT\nALLKE",
         "*END STEP\n"};
     for (size_t i = 0; i < sizeof kw / sizeof kw[0]; i++)
         if (!strstr(deck, kw[i]))

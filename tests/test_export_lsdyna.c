@@ -114,7 +114,7 @@ static void test_every_card(void **state)
     assert_int_equal(strncmp(u, "        mm        ms        kg", 30), 0);
     /* control cards by column */
     const char *l = data_line(f->deck, "*CONTROL_TERMINATION", 0, 0);
-    assert_true(fnum(l, 0, 10) == 100.0); /* 0.1 s = 100 ms */
+    assert_true(fnum(l, 0, 10) == 200.0); /* the built-in t_end 0.2 s = 200 ms */
     l = data_line(f->deck, "*CONTROL_ENERGY", 0, 0);
     assert_true(fnum(l, 0, 10) == 2 && fnum(l, 10, 10) == 2 && fnum(l, 20, 10) == 2);
     l = data_line(f->deck, "*CONTROL_CONTACT", 0, 0);

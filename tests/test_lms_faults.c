@@ -24,6 +24,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/lms.h"
 
 /* The message matches the extended regular expression `re` (a field is named as "NAME =" or

@@ -10,6 +10,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/lms.h"
 #include "lms_check.h"
 

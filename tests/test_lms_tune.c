@@ -9,6 +9,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/lms.h"
 
 /* |got - want| <= half a unit of the last digit the spec prints */

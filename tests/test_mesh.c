@@ -11,6 +11,7 @@
 
 #include <cmocka.h>
 
+#include "aems/pipeline.h"
 #include "aems/layout.h"
 #include "aems/mesh.h"
 

@@ -61,9 +61,6 @@ typedef struct aems_material {
     double density_kg_per_m3; /* ρ (member mass, FE decks) */
 } aems_material;
 
-/* The paper's steel (Table 5: Sy 180 MPa, E 210 GPa) with Su 300 MPa, ν 0.3, 7850 kg/m³
- * (a mild deep-drawing steel; Su, ν and ρ are not in the paper). */
-void aems_material_paper_steel(aems_material *m);
 
 /* One energy-absorbing member (or `count` identical ones). */
 typedef struct aems_member_input {
@@ -111,17 +108,6 @@ typedef struct aems_column_input {
     size_t n_members;
     aems_member_input members[AEMS_COLUMN_MAX_MEMBERS];
 } aems_column_input;
-
-/* The paper's validation case (Table 5 geometry): k1p, k1ppp (region 1, l 0.35 m) and k2p,
- * k2pp (region 2, l 0.75 m), b 0.09 m, h 0.15 m, C 1, η 1, count 1, the paper steel,
- * section `thin`, axis `strong`, shares 5/9, 4/9 (Table 5's split of region 1) and 1/2, 1/2,
- * no gauge snapping, tolerance 1 %. No thickness given (the members are sized). fp_N is
- * NAN: the caller sets it from aems_lms_tuning. */
-void aems_column_input_validation(aems_column_input *in);
-
-/* As aems_column_input_validation, plus Table 5's thicknesses given (1.5, 1.2, 1.0, 1.0 mm):
- * the forward check of the paper's FE design. */
-void aems_column_input_table5(aems_column_input *in);
 
 /* Index of the member called `name`, or −1. */
 int aems_column_find_member(const aems_column_input *in, const char *name);

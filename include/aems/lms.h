@@ -40,10 +40,6 @@ typedef struct aems_lms_case {
     aems_spring_params spring[2]; /* [0] = k1 interior, [1] = k2 foremost */
 } aems_lms_case;
 
-/* The paper's validation case (Table 4: V0 10, m1 820, rho 0.25, Lc 0.35/0.75, p 0.01/0.02,
- * q 0.015/0.025, s 3/3, gamma 1.2, r 1.6) with e = 0.5, v_lock 1e-5 and t_end 0.2 s. */
-void aems_lms_case_validation(aems_lms_case *c);
-
 /* The paper's preliminary-study case (Table 2: as Table 4 but Lc 0.25/0.25) with the given
  * r and gamma, e = 0.5, v_lock 1e-5 and t_end 0.1 s. */
 void aems_lms_case_preliminary(aems_lms_case *c, double r, double gamma);

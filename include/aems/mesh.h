@@ -97,13 +97,6 @@ typedef struct aems_fe_input {
     aems_unit_system units;
 } aems_fe_input;
 
-/* The paper's validation FE model (Table 5, Table 4): k1p t 1.5 mm, k1ppp 1.2, k2p 1.0,
- * k2pp 1.0; b 0.09, h 0.15; l 0.35 (region 1) and 0.75 (region 2); n = 1; m1 820 kg,
- * m2 = 0.25 m1 = 205 kg; V0 10 m/s; steel rho 7850, E 210 GPa, nu 0.3, Sy 180 MPa,
- * Su 300 MPa (plastic curve 0 -> 180 MPa, 0.2 -> 300 MPa, 1.0 -> 300 MPa);
- * element size 0.01 m; gap 1 mm; t_end 0.1 s; title "aems front-half vehicle". */
-void aems_fe_input_default(aems_fe_input *in);
-
 /* Check every field (finite, positive sizes, 2t < min(b, h), regions, unique names,
  * curve monotone, masses). The message names the member/field and its value. */
 int aems_fe_input_check(const aems_fe_input *in, aems_error *err);

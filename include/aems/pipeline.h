@@ -21,9 +21,14 @@
 #include "aems/crush.h"
 #include "aems/design.h"
 #include "aems/error.h"
+#include "aems/export.h"
+#include "aems/feresults.h"
+#include "aems/layout.h"
 #include "aems/lms.h"
 #include "aems/mesh.h"
+#include "aems/pulse.h"
 #include "aems/sweep.h"
+#include "aems/verify.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -135,6 +140,123 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
  * criteria as rules, the integration options. The grids are allocated: release them with
  * aems_sweep_grid_free (r, gamma, rho, v0). */
 int aems_pipeline_sweep_config(const aems_design *d, aems_sweep_config *cfg, aems_error *err);
+
+/* ---- the built-in case (the paper's validation case, Tables 4 and 5) as each stage's
+ * input. aems_design_default (src/design/design_default.c) is its only definition; these
+ * derive from it through the same mappings as aems run (tests/test_pipeline.c checks that
+ * examples/paper-validation.xml loads to the same design). ---- */
+
+/* The LMS case of the built-in design (Table 4: V0 10, m1 820, rho 0.25, Lc 0.35/0.75,
+ * p 0.01/0.02, q 0.015/0.025, s 3/3, gamma 1.2, r 1.6) with e = 0.5, v_lock 1e-5 and
+ * t_end 0.2 s. */
+void aems_lms_case_validation(aems_lms_case *c);
+
+/* The column input of the built-in design (aems_pipeline_column_input: Table 5 geometry,
+ * b 0.09 m, h 0.15 m, C 1, η 1, count 1, the paper steel, section `thin`, axis `strong`,
+ * tolerance 1 %) to be sized: no thickness given, no gauge snapping, region 1 split 5/9 :
+ * 4/9 (as Table 5's walls 1.5 : 1.2 mm are) and region 2 evenly. fp_N is NAN: the caller
+ * sets it from aems_lms_tuning. */
+void aems_column_input_validation(aems_column_input *in);
+
+/* The built-in design's steel as the column stage's material (Sy 180 MPa and E 210 GPa of
+ * Table 5; Su 300 MPa, ν 0.3, 7850 kg/m³ of a mild deep-drawing steel). */
+void aems_material_paper_steel(aems_material *m);
+
+/* As aems_column_input_validation, with the built-in design's walls given (Table 5: 1.5,
+ * 1.2, 1.0, 1.0 mm): the forward check of the paper's FE design. */
+void aems_column_input_table5(aems_column_input *in);
+
+/* The FE model input of the built-in design (aems_pipeline_fe_model: its walls as given,
+ * Table 5's 1.5/1.2/1.0/1.0 mm, on its 0.05 mm gauge): m1 820 kg, m2 = 0.25 m1, V0 10 m/s, the design's steel (plastic curve
+ * 0 -> 180 MPa, 0.2 -> 300 MPa, 1.0 -> 300 MPa), element size 0.01 m, gap 1 mm,
+ * t_end 0.2 s, title "Paper validation case (Tables 4 and 5)". */
+void aems_fe_input_default(aems_fe_input *in);
+
+/* ---- the steps: aems_pipeline_compute runs them in order, and every command of the CLI
+ * (src/cli/) runs the ones it needs (docs/architecture.md) ---- */
+
+/* 1. The design: the file at path (diags, nullable, receives every problem with its line),
+ * or the built-in paper validation case (aems_design_default) when path is NULL. */
+int aems_pipeline_load(const char *path, aems_design *d, aems_design_diags *diags,
+                       aems_error *err);
+
+/* 2. The LMS stage of one case: tune (eqs. 5–10) and simulate (eqs. 1–14). AEMS_EINVAL for
+ * a case or options it cannot run (the message names the field). */
+int aems_pipeline_lms(const aems_lms_case *c, const aems_lms_options *o, aems_lms_result *r,
+                      aems_error *err);
+
+/* 3. The sweep of r and γ (ρ, V0) and the choice of r and γ (paper §3.1). Its configuration
+ * comes from a design (aems_pipeline_sweep_config) or is the paper's Table 2 study
+ * (aems_sweep_config_preliminary). */
+int aems_pipeline_sweep(const aems_sweep_config *cfg, aems_sweep_result *res, aems_error *err);
+
+/* 4. The columns: tune the case c (t, nullable, receives the tuning), set in->fp_N to its
+ * F̄p,1 and F̄p,2, size or evaluate the members (eqs. 16–23) and check the matching
+ * (eq. 24). Returns the column design's status (AEMS_EDESIGN: a slender member; AEMS_EINVAL:
+ * a member that cannot carry its load); verdict (nullable) receives the verdict, code
+ * AEMS_OK when the design passes. */
+int aems_pipeline_columns(const aems_lms_case *c, aems_column_input *in, aems_lms_tuning *t,
+                          aems_column_result *out, aems_error *verdict, aems_error *err);
+
+/* 5. The FE model input of a design as `aems run` builds it: tune, columns (the design's
+ * r and γ, not swept), aems_pipeline_fe_input. */
+int aems_pipeline_fe_model(const aems_design *d, aems_fe_input *in, aems_error *err);
+
+/* A layout by built-in name, or an XML file (a name ending in .xml or holding a '/'). */
+int aems_pipeline_layout(const char *name_or_file, aems_layout *l, aems_error *err);
+
+/* The members of in fitted to a layout: each member's count is the number of its instances
+ * in the layout (a mirrored tube counts 2), members the layout does not place are dropped. */
+void aems_pipeline_fit_layout(aems_fe_input *in, const aems_layout *l);
+
+/* 6. The shell mesh of in on a layout and its mass balance (paper Table 3); *mesh is the
+ * caller's (aems_mesh_free). */
+int aems_pipeline_mesh(const aems_fe_input *in, const aems_layout *l, aems_mesh **mesh,
+                       aems_fe_mass_balance *mass, aems_error *err);
+
+/* 7. The decks of the formats (AEMS_FORMAT_* bits) streamed from the mesh into dir (which
+ * exists); o may be NULL (the embedded templates). */
+int aems_pipeline_decks(const aems_mesh *m, const char *dir, unsigned formats,
+                        const aems_export_options *o, aems_error *err);
+
+/* 8. CalculiX on the verification decks in dir (include/aems/verify.h). */
+int aems_pipeline_verify(const char *dir, const aems_verify_options *o, aems_verify_report *r,
+                         aems_error *err);
+
+/* 9. The crush model (include/aems/crush.h, docs/crush-model.md): one tube at closing speed
+ * v (`aems crush`). */
+int aems_pipeline_crush(const aems_crush_member *m, const aems_crush_options *o, double v,
+                        aems_crush_result *r, aems_error *err);
+
+/* The crush model of a sized column design against the LMS springs (default options: auto
+ * mode, flow ultimate, A&J's rate constants, 10 % tolerance); v: each region's closing
+ * speed. */
+int aems_pipeline_crush_check(const aems_column_input *in, const aems_column_result *cr,
+                              const aems_lms_case *c, const aems_lms_tuning *t,
+                              const double v_m_per_s[2], aems_crush_design_check *out,
+                              aems_error *err);
+
+/* The crush tuning of case c with the columns in (springs that are their tubes'
+ * envelopes); the design d gives the LMS options (rtol, method). AEMS_EINVAL for a case
+ * that cannot be tuned. */
+int aems_pipeline_crush_springs(const aems_design *d, const aems_lms_case *c,
+                             const aems_column_input *in, aems_crush_tuned *out,
+                             aems_error *err);
+
+/* 10. FE results read back (include/aems/feresults.h, `aems fe`): run OpenRadioss on the
+ * decks in dir (o found by aems_openradioss_find; progress a FILE * or NULL), read dir's
+ * results, write fe.json, fe_history.csv and fe_report.html. */
+int aems_pipeline_openradioss(const aems_openradioss *o, const char *dir, int threads,
+                              void *progress, aems_error *err);
+int aems_pipeline_fe_read(const char *dir, aems_fe_results *r, aems_error *err);
+int aems_pipeline_fe_write(const aems_fe_results *r, aems_error *err);
+
+/* 11. The sled pulse and the OLC of a payload deceleration (include/aems/pulse.h,
+ * `aems pulse`): the OLC on the AEMS_OLC_CFC_DEFAULT pulse, the sled curve filtered at
+ * cfc_hz and resampled at dt_out_s. */
+int aems_pipeline_pulse(const double *decel_g, size_t n, double dt_s, double v0_m_per_s,
+                        double cfc_hz, double dt_out_s, aems_olc_result *olc,
+                        aems_pulse *pulse, aems_error *err);
 
 /* The files a run writes, in the order they are committed. */
 #define AEMS_PIPELINE_MAX_FILES 48

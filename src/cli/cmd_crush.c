@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "aems/crush.h"
+#include "aems/pipeline.h"
 #include "cli.h"
 
 enum {
@@ -214,7 +215,7 @@ int aems_cli_crush(int argc, char **argv)
     }
     aems_error err;
     aems_crush_result r;
-    if (aems_crush_compute(&m, &opt, v, &r, &err) != AEMS_OK) {
+    if (aems_pipeline_crush(&m, &opt, v, &r, &err) != AEMS_OK) {
         /* the message starts with the field, which is the option's name */
         fprintf(stderr, "aems crush: --%s\n", err.message);
         return AEMS_EXIT_INPUT;

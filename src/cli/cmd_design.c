@@ -18,34 +18,59 @@
 #include "aems/pipeline.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems design [DESIGN] [OPTIONS]\n"
-            "Size the energy-absorbing columns from the LMS peak forces (eqs. 16-23) and\n"
-            "check the critical-load matching (eq. 24). DESIGN: an XML design file (the options\n"
-            "below override it); without it the built-in validation case of `aems run`\n"
-            "(examples/paper-validation.xml: Table 5's walls, 0.05 mm gauge). SI units (m, N).\n\n"
-            "LMS case:   --r R  --gamma G  --v0 M_PER_S  --m1 KG  --rho RHO\n"
-            "columns:    --section thin|exact      section model (built-in case: thin)\n"
-            "            --axis weak|strong        bending axis of every member (built-in: strong)\n"
-            "            --thickness k1p=1.5e-3,k1ppp=1.2e-3,...  evaluate these walls (m)\n"
-            "            --size                    size every member from its share of F̄p\n"
-            "                                      (without DESIGN: Table 5's geometry, shares\n"
-            "                                      5/9, 4/9 and 1/2, 1/2, no gauge)\n"
-            "            --shares k1p=0.6,k1ppp=0.4,...|equal     share of the region's F̄p\n"
-            "            --count k1p=2,...         identical members per entry\n"
-            "            --width|--height|--length k2p=0.1,...   outer b, h and length l (m)\n"
-            "gauges:     --gauge-step M  |  --gauge-list M,M,...  [--gauge-round nearest|up]\n"
-            "matching:   --tolerance REL           eq. 24 tolerance (default 0.01 = 1 %%)\n"
-            "springs:    --tuning paper|crush      paper: F̄s = F̄p/s, s from the case (default);\n"
-            "                                      crush: each spring is its tubes' envelope\n"
-            "                                      (docs/crush-model.md)\n"
-            "output:     --json                    one JSON object instead of the table\n"
-            "exit: 0 pass, 1 verdict failed (slender member, matching outside tolerance),\n"
-            "      2 unusable input (bad option, a member that cannot carry its load), 3 internal\n"
-            "      (the same codes as aems run)\n");
-}
+enum {
+    OPT_R = 1, OPT_GAMMA, OPT_V0, OPT_M1, OPT_RHO, OPT_SECTION, OPT_AXIS, OPT_THICKNESS,
+    OPT_SIZE, OPT_SHARES, OPT_COUNT, OPT_WIDTH, OPT_HEIGHT, OPT_LENGTH, OPT_GAUGE_STEP,
+    OPT_GAUGE_LIST, OPT_GAUGE_ROUND, OPT_TOLERANCE, OPT_TUNING, OPT_JSON
+};
+
+static const cli_option options[] = {
+    {NULL, 0, 0, NULL, "LMS case:"},
+    {"r", OPT_R, 0, "R", "absorbable-energy ratio E2/E1"},
+    {"gamma", OPT_GAMMA, 0, "G", "adjustment factor"},
+    {"v0", OPT_V0, 0, "M_PER_S", "impact speed"},
+    {"m1", OPT_M1, 0, "KG", "payload mass"},
+    {"rho", OPT_RHO, 0, "RHO", "engine-to-payload mass ratio"},
+    {NULL, 0, 0, NULL, "columns:"},
+    {"section", OPT_SECTION, 0, "thin|exact", "section model (built-in case: thin)"},
+    {"axis", OPT_AXIS, 0, "weak|strong", "bending axis of every member (built-in: strong)"},
+    {"thickness", OPT_THICKNESS, 0, "k1p=1.5e-3,...", "evaluate these walls (m)"},
+    {"size", OPT_SIZE, 0, NULL,
+     "size every member from its share of F̄p\n"
+     "(without DESIGN: Table 5's geometry, shares\n"
+     "5/9, 4/9 and 1/2, 1/2, no gauge)"},
+    {"shares", OPT_SHARES, 0, "k1p=0.6,...|equal", "share of the region's F̄p"},
+    {"count", OPT_COUNT, 0, "k1p=2,...", "identical members per entry"},
+    {"width", OPT_WIDTH, 0, "k2p=0.1,...", "outer b of members (m)"},
+    {"height", OPT_HEIGHT, 0, "k2p=0.1,...", "outer h of members (m)"},
+    {"length", OPT_LENGTH, 0, "k2p=0.1,...", "length l of members (m)"},
+    {NULL, 0, 0, NULL, "gauges:"},
+    {"gauge-step", OPT_GAUGE_STEP, 0, "M", "snap walls to multiples of M"},
+    {"gauge-list", OPT_GAUGE_LIST, 0, "M,M,...", "snap walls to these gauges"},
+    {"gauge-round", OPT_GAUGE_ROUND, 0, "nearest|up", "rounding to the gauge"},
+    {NULL, 0, 0, NULL, "matching:"},
+    {"tolerance", OPT_TOLERANCE, 0, "REL", "eq. 24 tolerance (default 0.01 = 1 %)"},
+    {NULL, 0, 0, NULL, "springs:"},
+    {"tuning", OPT_TUNING, 0, "paper|crush",
+     "paper: F̄s = F̄p/s, s from the case (default);\n"
+     "crush: each spring is its tubes' envelope\n"
+     "(docs/crush-model.md)"},
+    {NULL, 0, 0, NULL, "output:"},
+    {"json", OPT_JSON, 0, NULL, "one JSON object instead of the table"},
+    {0},
+};
+
+static const cli_command command = {
+    "design", "[DESIGN] [OPTIONS]",
+    "Size the energy-absorbing columns from the LMS peak forces (eqs. 16-23) and\n"
+    "check the critical-load matching (eq. 24). DESIGN: an XML design file (the options\n"
+    "below override it); without it the built-in validation case of `aems run`\n"
+    "(examples/paper-validation.xml: Table 5's walls, 0.05 mm gauge). SI units (m, N).\n\n",
+    options,
+    "exit: 0 pass, 1 verdict failed (slender member, matching outside tolerance),\n"
+    "      2 unusable input (bad option, a member that cannot carry its load), 3 internal\n"
+    "      (the same codes as aems run)\n",
+};
 
 /* Call fn(name, value) for each "name=value" of a comma-separated list. */
 static int for_each_pair(const char *opt, const char *list,
@@ -169,21 +194,6 @@ static int parse_gauge_list(const char *opt, const char *list, aems_gauge_rule *
     return rc;
 }
 
-/* Options that take a value (the next argument), so that the DESIGN file can be found before
- * the options are applied to it. Keep in step with apply_option. */
-static int takes_value(const char *a)
-{
-    static const char *const with_value[] = {
-        "--r", "--gamma", "--v0", "--m1", "--rho", "--section", "--axis", "--thickness",
-        "--shares", "--width", "--height", "--length", "--count", "--gauge-step",
-        "--gauge-list", "--gauge-round", "--tolerance", "--tuning",
-    };
-    for (size_t k = 0; k < sizeof with_value / sizeof with_value[0]; k++)
-        if (!strcmp(a, with_value[k]))
-            return 1;
-    return 0;
-}
-
 /* The LMS case and the column stage of a design file as this stage's inputs: the same
  * mapping as aems run (aems_pipeline_column_input), after checking what it cannot hold. */
 static int from_design(const aems_design *d, const char *file, aems_lms_case *c,
@@ -205,119 +215,75 @@ static int from_design(const aems_design *d, const char *file, aems_lms_case *c,
         }
     }
     aems_pipeline_column_input(d, NULL, in);
-    if (d->swept)
-        fprintf(stderr, "aems design: note: %s sweeps r/gamma; this command uses r = %g, "
-                        "gamma = %g (give --r/--gamma, or let aems run choose)\n",
-                file, c->r, c->gamma);
+    cli_note_swept("design", d);
     return 0;
 }
 
-/* What the command line asks for, applied to the case (built in or from DESIGN). */
-typedef struct opts {
-    int json;
-    int tuning; /* AEMS_TUNING_PAPER or AEMS_TUNING_CRUSH (cli.h) */
-    const char *file;
-} opts;
-
-/* Apply one option (argv[*i], value in argv[*i + 1]); returns 0, or −1 after a message. */
-static int apply_option(int argc, char **argv, int *i, aems_lms_case *c, aems_column_input *in,
-                        opts *o)
+/* Apply one option (key, value v, documented name a); returns 0, or -1 after a message. */
+static int apply_option(int key, const char *a, const char *v, aems_lms_case *c,
+                        aems_column_input *in, int *json, int *tuning)
 {
-    const char *a = argv[*i];
-    const char *v = *i + 1 < argc ? argv[*i + 1] : NULL;
-    struct { const char *name; double *dst; } lms_opts[] = {
-        {"--r", &c->r}, {"--gamma", &c->gamma}, {"--v0", &c->v0_m_per_s},
-        {"--m1", &c->m1_kg}, {"--rho", &c->rho},
-    };
-    if (!strcmp(a, "--json")) {
-        o->json = 1;
+    switch (key) {
+    case OPT_TUNING: return cli_parse_tuning(a, v, tuning);
+    case OPT_JSON:
+        *json = 1;
         return 0;
-    }
-    if (!strcmp(a, "--size")) {
+    case OPT_SIZE:
         for (size_t k = 0; k < in->n_members; k++)
             in->members[k].t_given_m = 0.0;
         return 0;
-    }
-    for (size_t k = 0; k < sizeof lms_opts / sizeof lms_opts[0]; k++)
-        if (!strcmp(a, lms_opts[k].name)) {
-            (*i)++;
-            return cli_parse_double(a, v, lms_opts[k].dst);
-        }
-    if (!strcmp(a, "--section") || !strcmp(a, "--axis")) {
-        (*i)++;
-        aems_axis axis;
-        if (!strcmp(a, "--section") ? aems_section_model_parse(v, &in->section) == AEMS_OK
-                                    : aems_axis_parse(v, &axis) == AEMS_OK) {
-            if (!strcmp(a, "--axis"))
-                for (size_t k = 0; k < in->n_members; k++)
-                    in->members[k].axis = axis;
+    case OPT_R: return cli_parse_double(a, v, &c->r);
+    case OPT_GAMMA: return cli_parse_double(a, v, &c->gamma);
+    case OPT_V0: return cli_parse_double(a, v, &c->v0_m_per_s);
+    case OPT_M1: return cli_parse_double(a, v, &c->m1_kg);
+    case OPT_RHO: return cli_parse_double(a, v, &c->rho);
+    case OPT_SECTION:
+        if (aems_section_model_parse(v, &in->section) == AEMS_OK)
             return 0;
-        }
-        fprintf(stderr, "aems design: %s: '%s' is not %s\n", a, v ? v : "",
-                !strcmp(a, "--section") ? "thin|exact" : "weak|strong");
+        fprintf(stderr, "aems design: %s: '%s' is not thin|exact\n", a, v);
         return -1;
+    case OPT_AXIS: {
+        aems_axis axis;
+        if (aems_axis_parse(v, &axis) != AEMS_OK) {
+            fprintf(stderr, "aems design: %s: '%s' is not weak|strong\n", a, v);
+            return -1;
+        }
+        for (size_t k = 0; k < in->n_members; k++)
+            in->members[k].axis = axis;
+        return 0;
     }
-    if (!strcmp(a, "--thickness")) {
-        (*i)++;
-        return for_each_pair(a, v, set_thickness, in);
-    }
-    if (!strcmp(a, "--shares")) {
-        (*i)++;
-        if (v && !strcmp(v, "equal")) {
+    case OPT_THICKNESS: return for_each_pair(a, v, set_thickness, in);
+    case OPT_SHARES:
+        if (!strcmp(v, "equal")) {
             for (size_t k = 0; k < in->n_members; k++)
                 in->members[k].share = 0.0;
             return 0;
         }
         return for_each_pair(a, v, set_share, in);
-    }
-    if (!strcmp(a, "--width") || !strcmp(a, "--height") || !strcmp(a, "--length")) {
-        (*i)++;
-        dim_ctx d = {in, a[2] == 'w' ? 0 : a[2] == 'h' ? 1 : 2};
+    case OPT_WIDTH:
+    case OPT_HEIGHT:
+    case OPT_LENGTH: {
+        dim_ctx d = {in, key == OPT_WIDTH ? 0 : key == OPT_HEIGHT ? 1 : 2};
         return for_each_pair(a, v, set_dimension, &d);
     }
-    if (!strcmp(a, "--count")) {
-        (*i)++;
-        return for_each_pair(a, v, set_count, in);
-    }
-    if (!strcmp(a, "--gauge-step")) {
-        (*i)++;
+    case OPT_COUNT: return for_each_pair(a, v, set_count, in);
+    case OPT_GAUGE_STEP:
         in->gauge.kind = AEMS_COLUMN_GAUGE_STEP;
         return cli_parse_double(a, v, &in->gauge.step_m);
-    }
-    if (!strcmp(a, "--gauge-list")) {
-        (*i)++;
-        return parse_gauge_list(a, v, &in->gauge);
-    }
-    if (!strcmp(a, "--gauge-round")) {
-        (*i)++;
-        if (v && !strcmp(v, "nearest"))
+    case OPT_GAUGE_LIST: return parse_gauge_list(a, v, &in->gauge);
+    case OPT_GAUGE_ROUND:
+        if (!strcmp(v, "nearest"))
             in->gauge.round = AEMS_COLUMN_GAUGE_NEAREST;
-        else if (v && !strcmp(v, "up"))
+        else if (!strcmp(v, "up"))
             in->gauge.round = AEMS_COLUMN_GAUGE_UP;
         else {
-            fprintf(stderr, "aems design: %s: '%s' is not nearest|up\n", a, v ? v : "");
+            fprintf(stderr, "aems design: %s: '%s' is not nearest|up\n", a, v);
             return -1;
         }
         return 0;
+    case OPT_TOLERANCE: return cli_parse_double(a, v, &in->tolerance);
+    default: return 0;
     }
-    if (!strcmp(a, "--tolerance")) {
-        (*i)++;
-        return cli_parse_double(a, v, &in->tolerance);
-    }
-    if (!strcmp(a, "--tuning")) {
-        (*i)++;
-        return cli_parse_tuning(a, v, &o->tuning);
-    }
-    if (a[0] == '-' && a[1]) {
-        fprintf(stderr, "aems design: unknown option '%s' (aems design --help)\n", a);
-        return -1;
-    }
-    if (o->file) {
-        fprintf(stderr, "aems design: more than one DESIGN file ('%s', '%s')\n", o->file, a);
-        return -1;
-    }
-    o->file = a;
-    return 0;
 }
 
 /* Point a column-design error about a member (its subject) at the member's <member> line. */
@@ -332,55 +298,31 @@ int aems_cli_design(int argc, char **argv)
 {
     aems_lms_case c;
     aems_column_input in;
-    opts o = {0, AEMS_TUNING_PAPER, NULL};
     const char *file = NULL;
-    int size_builtin = 0;
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        }
-        if (takes_value(argv[i]))
-            i++;
-        else if (!strcmp(argv[i], "--size"))
-            size_builtin = 1;
-        else if (argv[i][0] != '-' && !file)
-            file = argv[i];
-    }
+    int size_builtin = 0, json = 0, tuning = AEMS_TUNING_PAPER;
+    cli_args a;
     static aems_design d; /* large; one per process */
-    if (file) {
-        static aems_design_diags diags;
-        aems_error err;
-        int rc = aems_design_load_file(file, &d, &diags, &err);
-        if (rc != AEMS_OK) {
-            if (diags.n)
-                aems_design_diags_print(&diags, file, stderr);
-            else
-                aems_error_print(stderr, &err);
-            return rc == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
-        }
-        if (from_design(&d, file, &c, &in))
-            return AEMS_EXIT_INPUT;
-    } else if (size_builtin) {
+    int early = cli_begin_design(&command, argc, argv, &a, &d, &file);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++)
+        size_builtin |= a.opt[i].key == OPT_SIZE;
+    if (!file && size_builtin) {
         /* the former default: Table 5's geometry sized from shares 5/9 : 4/9, no gauge */
-        aems_design_default(&d);
-        aems_lms_case_validation(&c);
+        c = d.lms;
         aems_column_input_validation(&in);
-    } else {
-        /* the built-in case of aems run, identical to examples/paper-validation.xml */
-        aems_design_default(&d);
-        if (from_design(&d, "built-in", &c, &in))
-            return AEMS_EXIT_INPUT;
+    } else if (from_design(&d, file ? file : "built-in", &c, &in)) {
+        return AEMS_EXIT_INPUT;
     }
-    o.tuning = d.spring_tuning; /* <springs tuning="..."> (paper when built in) */
-    for (int i = 1; i < argc; i++)
-        if (apply_option(argc, argv, &i, &c, &in, &o))
+    tuning = d.spring_tuning; /* <springs tuning="..."> (paper when built in) */
+    for (int i = 0; i < a.n_opts; i++)
+        if (apply_option(a.opt[i].key, a.opt[i].name, a.opt[i].value, &c, &in, &json, &tuning))
             return AEMS_EXIT_INPUT;
 
-    aems_error err;
+    aems_error err, verdict;
     static aems_crush_tuned tuned; /* large */
     double v_crush[2] = {c.v0_m_per_s, c.v0_m_per_s}; /* paper tuning: V0 for both regions */
-    if (o.tuning == AEMS_TUNING_CRUSH) {
+    if (tuning == AEMS_TUNING_CRUSH) {
         if (cli_crush_tune(file ? file : "aems design", &d, &c, &in, &tuned) != 0)
             return AEMS_EXIT_INPUT;
         c = tuned.lms;
@@ -388,16 +330,9 @@ int aems_cli_design(int argc, char **argv)
         v_crush[0] = tuned.v_m_per_s[0];
         v_crush[1] = tuned.v_m_per_s[1];
     }
-    aems_lms_tuning tuning;
-    if (aems_lms_tune(&c, &tuning, &err) != AEMS_OK) {
-        fprintf(stderr, "aems design: LMS case: %s\n", err.message);
-        return AEMS_EXIT_INPUT;
-    }
-    in.fp_N[0] = tuning.spring[0].fp_N; /* F̄p,1: the total critical load of region 1 */
-    in.fp_N[1] = tuning.spring[1].fp_N; /* F̄p,2 */
-
+    aems_lms_tuning lt;
     static aems_column_result r; /* large; one per process */
-    int rc = aems_column_design(&in, &r, &err);
+    int rc = aems_pipeline_columns(&c, &in, &lt, &r, &verdict, &err);
     if (rc != AEMS_OK) {
         /* AEMS_EDESIGN: the design exists but cannot pass (a slender member beyond
          * 2π√(CE/Sy)): the verdict fails, exit 1 as in aems run; anything else (a section
@@ -414,18 +349,16 @@ int aems_cli_design(int argc, char **argv)
     }
 
     static aems_crush_design_check crush; /* what the tubes deliver against the springs */
-    aems_crush_design_options copt;
-    aems_crush_design_options_default(&copt);
-    if (aems_crush_check_design(&in, &r, &c, &tuning, v_crush, &copt, &crush, &err) != AEMS_OK) {
+    if (aems_pipeline_crush_check(&in, &r, &c, &lt, v_crush, &crush, &err) != AEMS_OK) {
         fprintf(stderr, "aems design: %s\n", err.message);
         return AEMS_EXIT_INPUT;
     }
-    if (o.json) {
+    if (json) {
         cJSON *root = aems_column_to_json(&in, &r);
-        if (root && (!cJSON_AddStringToObject(root, "tuning", o.tuning ? "crush" : "paper") ||
+        if (root && (!cJSON_AddStringToObject(root, "tuning", tuning ? "crush" : "paper") ||
                      !cJSON_AddItemToObject(root, "crush", aems_crush_check_to_json(&crush)) ||
-                     (o.tuning && !cJSON_AddItemToObject(root, "crush_tuning",
-                                                         aems_crush_tuned_to_json(&tuned))))) {
+                     (tuning && !cJSON_AddItemToObject(root, "crush_tuning",
+                                                       aems_crush_tuned_to_json(&tuned))))) {
             cJSON_Delete(root);
             root = NULL;
         }
@@ -435,9 +368,9 @@ int aems_cli_design(int argc, char **argv)
             !cJSON_AddNumberToObject(lms, "rho", c.rho) ||
             !cJSON_AddNumberToObject(lms, "r", c.r) ||
             !cJSON_AddNumberToObject(lms, "gamma", c.gamma) ||
-            !cJSON_AddNumberToObject(lms, "fp1_N", tuning.spring[0].fp_N) ||
-            !cJSON_AddNumberToObject(lms, "fp2_N", tuning.spring[1].fp_N) ||
-            !cJSON_AddNumberToObject(lms, "fp2_over_fp1", tuning.fp2_over_fp1)) {
+            !cJSON_AddNumberToObject(lms, "fp1_N", lt.spring[0].fp_N) ||
+            !cJSON_AddNumberToObject(lms, "fp2_N", lt.spring[1].fp_N) ||
+            !cJSON_AddNumberToObject(lms, "fp2_over_fp1", lt.fp2_over_fp1)) {
             cJSON_Delete(root);
             fprintf(stderr, "aems design: out of memory building the JSON\n");
             return AEMS_EXIT_INTERNAL;
@@ -449,9 +382,9 @@ int aems_cli_design(int argc, char **argv)
     } else {
         printf("LMS case: V0 %g m/s, m1 %g kg, rho %g, r %g, gamma %g -> F̄p,1 %.3f kN, "
                "F̄p,2 %.3f kN (eqs. 5-10)\n",
-               c.v0_m_per_s, c.m1_kg, c.rho, c.r, c.gamma, tuning.spring[0].fp_N / 1e3,
-               tuning.spring[1].fp_N / 1e3);
-        if (o.tuning)
+               c.v0_m_per_s, c.m1_kg, c.rho, c.r, c.gamma, lt.spring[0].fp_N / 1e3,
+               lt.spring[1].fp_N / 1e3);
+        if (tuning)
             aems_crush_print_tuned(stdout, &tuned);
         if (aems_column_print_table(stdout, &in, &r) || aems_crush_print_table(stdout, &crush) ||
             fflush(stdout)) {
@@ -459,8 +392,8 @@ int aems_cli_design(int argc, char **argv)
             return AEMS_EXIT_INTERNAL;
         }
     }
-    if (aems_column_verdict(&r, &err) != AEMS_OK) {
-        fprintf(stderr, "aems design: verdict FAIL: %s\n", err.message);
+    if (verdict.code != AEMS_OK) {
+        fprintf(stderr, "aems design: verdict FAIL: %s\n", verdict.message);
         return AEMS_EXIT_VERDICT;
     }
     return AEMS_EXIT_OK;

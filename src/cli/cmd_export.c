@@ -10,20 +10,40 @@
 #include "aems/layout.h"
 #include "aems/mesh.h"
 #include "aems/design.h"
+#include "aems/pipeline.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems export [DESIGN] --format lsdyna|abaqus|calculix|vtu|all -o DIR\n"
-            "                   [--element-size M] [--units si|mm-ms-kg|mm-s-tonne]\n"
-            "                   [--thickness NAME=T_M,...] [--layout NAME|FILE.xml]\n"
-            "                   [--templates DIR] [--gap M] [--t-end S]\n"
-            "Without DESIGN the paper's Table 5 model is written (t 1.5/1.2/1.0/1.0 mm).\n"
-            "Layouts: front-half (default), front-half-mirrored, single-column, or a file.\n"
-            "Files: DIR/" AEMS_EXPORT_LSDYNA ", DIR/" AEMS_EXPORT_ABAQUS " (+ "
-            AEMS_EXPORT_ABAQUS_MESH "), DIR/" AEMS_EXPORT_VTU ".\n");
-}
+enum {
+    OPT_FORMAT = 1, OPT_OUTPUT = 'o', OPT_ELEMENT_SIZE = 2, OPT_UNITS, OPT_THICKNESS,
+    OPT_LAYOUT, OPT_TEMPLATES, OPT_GAP, OPT_T_END
+};
+
+static const cli_option options[] = {
+    {"format", OPT_FORMAT, 0, "FMT", "lsdyna, abaqus, calculix, vtu or all (required)"},
+    {"output", OPT_OUTPUT, 'o', "DIR", "output folder (required; created if missing)"},
+    {"element-size", OPT_ELEMENT_SIZE, 0, "M", "target shell edge length (m)"},
+    {"units", OPT_UNITS, 0, "U", "deck units: si, mm-ms-kg or mm-s-tonne"},
+    {"thickness", OPT_THICKNESS, 0, "NAME=T_M,...", "member walls (m)"},
+    {"layout", OPT_LAYOUT, 0, "NAME|FILE.xml",
+     "front-half (default), front-half-mirrored, single-column,\nor a layout file"},
+    {"templates", OPT_TEMPLATES, 0, "DIR", "deck templates instead of the embedded ones"},
+    {"gap", OPT_GAP, 0, "M", "distance of the front from the wall (m)"},
+    {"t-end", OPT_T_END, 0, "S", "termination time of the crash run (s)"},
+    {0},
+};
+
+static const cli_command command = {
+    "export", "[DESIGN] --format lsdyna|abaqus|calculix|vtu|all -o DIR\n"
+    "                   [--element-size M] [--units si|mm-ms-kg|mm-s-tonne]\n"
+    "                   [--thickness NAME=T_M,...] [--layout NAME|FILE.xml]\n"
+    "                   [--templates DIR] [--gap M] [--t-end S]",
+    "Without DESIGN the built-in case of `aems run` is written (the paper's Table 5 model,\n"
+    "t 1.5/1.2/1.0/1.0 mm): the same decks as `aems run` without a design.\n"
+    "Layouts: front-half (default), front-half-mirrored, single-column, or a file.\n"
+    "Files: DIR/" AEMS_EXPORT_LSDYNA ", DIR/" AEMS_EXPORT_ABAQUS " (+ "
+    AEMS_EXPORT_ABAQUS_MESH "), DIR/" AEMS_EXPORT_VTU ".\n",
+    options, NULL,
+};
 
 /* Apply "--thickness k1p=1.5e-3,k2p=1e-3" (metres) to the members. */
 static int parse_thickness(const char *arg, aems_fe_input *in)
@@ -67,90 +87,58 @@ static int parse_thickness(const char *arg, aems_fe_input *in)
     return rc;
 }
 
-/* The layout by built-in name or XML file (a name ending in .xml or holding a '/'). */
-static int load_layout(const char *arg, aems_layout *l, aems_error *err)
-{
-    size_t n = strlen(arg);
-    if (strchr(arg, '/') || (n > 4 && !strcmp(arg + n - 4, ".xml")))
-        return aems_layout_read_file(arg, l, err);
-    return aems_layout_builtin(arg, l, err);
-}
-
 int aems_cli_export(int argc, char **argv)
 {
-    const char *format = NULL, *dir = NULL, *design = NULL, *layout_arg = "front-half";
+    const char *format = NULL, *dir = NULL, *design_file = NULL, *layout_arg = NULL;
     const char *thickness = NULL;
     aems_export_options opt = {0};
     aems_fe_input in;
-    aems_fe_input_default(&in);
-    /* DESIGN (issue 4): the design's sized members, masses, material, layout and mesh
-     * settings first (as `aems run` maps them), the options on top */
-    static const char *const export_flags[] = {"--help", "-h", NULL};
-    const char *design_file = cli_find_design_arg(argc, argv, export_flags);
+    cli_args a;
     static aems_design design_in;
-    if (design_file) {
-        if (cli_load_design(design_file, &design_in) != 0 ||
-            cli_design_fe_input(&design_in, &in) != 0)
-            return AEMS_EXIT_INPUT;
-        layout_arg = design_in.export_.layout;
+    int early = cli_begin_design(&command, argc, argv, &a, &design_in, &design_file);
+    if (early >= 0)
+        return early;
+    /* the design's (or the built-in case's) sized members, masses, material, layout and
+     * mesh settings first, as `aems run` maps them; the options on top */
+    cli_note_swept("export", &design_in);
+    aems_error err;
+    aems_error_clear(&err);
+    if (aems_pipeline_fe_model(&design_in, &in, &err) != AEMS_OK) {
+        fprintf(stderr, "%s: error: %s\n", design_in.source, err.message);
+        return AEMS_EXIT_INPUT;
     }
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-        if (a == design_file) {
-            design = a;
-            continue;
-        }
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        } else if (!strcmp(a, "--format")) {
-            format = val, i++;
-        } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-            dir = val, i++;
-        } else if (!strcmp(a, "--element-size")) {
-            if (cli_parse_double(a, val, &in.element_size_m))
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *name = a.opt[i].name, *v = a.opt[i].value;
+        switch (a.opt[i].key) {
+        case OPT_FORMAT: format = v; break;
+        case OPT_OUTPUT: dir = v; break;
+        case OPT_THICKNESS: thickness = v; break;
+        case OPT_LAYOUT: layout_arg = v; break;
+        case OPT_TEMPLATES: opt.templates_dir = v; break;
+        case OPT_ELEMENT_SIZE:
+            if (cli_parse_double(name, v, &in.element_size_m))
                 return AEMS_EXIT_INPUT;
-            i++;
-        } else if (!strcmp(a, "--gap")) {
-            if (cli_parse_double(a, val, &in.gap_m))
+            break;
+        case OPT_GAP:
+            if (cli_parse_double(name, v, &in.gap_m))
                 return AEMS_EXIT_INPUT;
-            i++;
-        } else if (!strcmp(a, "--t-end")) {
-            if (cli_parse_double(a, val, &in.t_end_s))
+            break;
+        case OPT_T_END:
+            if (cli_parse_double(name, v, &in.t_end_s))
                 return AEMS_EXIT_INPUT;
-            i++;
-        } else if (!strcmp(a, "--units")) {
-            aems_error e;
-            if (!val || aems_units_parse(val, &in.units, &e)) {
-                fprintf(stderr, "aems export: --units: %s\n", val ? e.message : "missing value");
+            break;
+        case OPT_UNITS:
+            if (aems_units_parse(v, &in.units, &err)) {
+                fprintf(stderr, "aems export: --units: %s\n", err.message);
                 return AEMS_EXIT_INPUT;
             }
-            i++;
-        } else if (!strcmp(a, "--thickness")) {
-            thickness = val, i++;
-        } else if (!strcmp(a, "--layout")) {
-            layout_arg = val, i++;
-        } else if (!strcmp(a, "--templates")) {
-            opt.templates_dir = val, i++;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "aems export: unknown option '%s'\n", a);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
-        } else if (!design) {
-            design = a;
-        } else {
-            fprintf(stderr, "aems export: more than one DESIGN ('%s', '%s')\n", design, a);
-            return AEMS_EXIT_INPUT;
-        }
-        if (i >= argc) {
-            fprintf(stderr, "aems export: %s: missing value\n", a);
-            return AEMS_EXIT_INPUT;
+            break;
+        default: break;
         }
     }
-    if (!format || !dir || !layout_arg) {
+    if (!format || !dir) {
         fprintf(stderr, "aems export: --format and -o DIR are required\n");
-        usage(stderr);
+        cli_usage(&command, stderr);
         return AEMS_EXIT_INPUT;
     }
     int want_lsdyna = !strcmp(format, "lsdyna"), want_abaqus = !strcmp(format, "abaqus");
@@ -162,72 +150,40 @@ int aems_cli_export(int argc, char **argv)
                 format);
         return AEMS_EXIT_INPUT;
     }
-    aems_error err;
-    aems_error_clear(&err);
     aems_layout layout;
-    if (load_layout(layout_arg, &layout, &err)) {
+    if (aems_pipeline_layout(layout_arg ? layout_arg : design_in.export_.layout, &layout,
+                             &err)) {
         if (err.file[0]) /* FILE:LINE: error: (the layout file) */
             aems_error_print(stderr, &err);
         else
             fprintf(stderr, "aems export: --layout: %s\n", err.message);
         return AEMS_EXIT_INPUT;
     }
-    /* The default members follow the layout's instance count (mirrored: n = 2). */
-    for (size_t i = 0; i < in.n_members; i++) {
-        int n = 0;
-        for (size_t t = 0; t < layout.n_tubes; t++)
-            for (size_t s = 0; s < layout.tube[t].n_segments; s++)
-                if (!strcmp(layout.tube[t].segment[s].member, in.member[i].name))
-                    n += layout.tube[t].mirror ? 2 : 1;
-        in.member[i].count = n;
-    }
-    /* Members the layout does not place are dropped (single-column keeps k1p only). */
-    size_t kept = 0;
-    for (size_t i = 0; i < in.n_members; i++)
-        if (in.member[i].count > 0)
-            in.member[kept++] = in.member[i];
-    in.n_members = kept;
+    /* another layout than the design's: the members follow its instance count (mirrored:
+     * n = 2) and those it does not place are dropped (single-column keeps k1p only) */
+    if (layout_arg && strcmp(layout_arg, design_in.export_.layout) != 0)
+        aems_pipeline_fit_layout(&in, &layout);
     if (thickness && parse_thickness(thickness, &in))
         return AEMS_EXIT_INPUT;
     aems_mesh *mesh = NULL;
-    if (aems_mesh_build(&in, &layout, &mesh, &err)) {
-        fprintf(stderr, "aems export: %s\n", err.message);
-        return AEMS_EXIT_INPUT;
-    }
     aems_fe_mass_balance mb;
-    if (aems_fe_mass_balance_compute(mesh, &mb, &err)) {
+    if (aems_pipeline_mesh(&in, &layout, &mesh, &mb, &err)) {
         fprintf(stderr, "aems export: %s\n", err.message);
-        aems_mesh_free(mesh);
         return AEMS_EXIT_INPUT;
     }
     /* every deck into a staging folder, then committed as a set (aems/io.h): a failed
      * export changes none of the previous files and creates no folder */
+    unsigned formats = (want_lsdyna ? AEMS_FORMAT_LSDYNA : 0) |
+                       (want_abaqus ? AEMS_FORMAT_ABAQUS : 0) | (want_vtu ? AEMS_FORMAT_VTU : 0) |
+                       (want_calculix ? AEMS_FORMAT_CALCULIX : 0);
     aems_outset *set = NULL;
     int rc = aems_outset_begin(dir, &set, &err);
-    const char *stage = rc ? NULL : aems_outset_dir(set);
-    size_t dl = strlen(stage ? stage : dir) + 64;
-    char *path = rc ? NULL : malloc(dl);
-    if (!rc && !path)
-        rc = aems_error_set(&err, AEMS_ENOMEM, "out of memory");
-    if (!rc && want_lsdyna) {
-        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_LSDYNA);
-        rc = aems_export_lsdyna(mesh, path, &opt, &err);
-    }
-    if (!rc && want_abaqus) {
-        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_ABAQUS);
-        rc = aems_export_abaqus(mesh, path, AEMS_EXPORT_ABAQUS_MESH, &opt, &err);
-    }
-    if (!rc && want_vtu) {
-        snprintf(path, dl, "%s/%s", stage, AEMS_EXPORT_VTU);
-        rc = aems_export_vtu(mesh, path, &opt, &err);
-    }
-    if (!rc && want_calculix) /* CalculiX verification decks (aems verify DIR) */
-        rc = aems_export_calculix(mesh, stage, &opt, &err);
-    if (!rc) {
+    if (!rc)
+        rc = aems_pipeline_decks(mesh, aems_outset_dir(set), formats, &opt, &err);
+    if (!rc)
         rc = aems_outset_commit(set, NULL, &err);
-    } else {
+    else if (set)
         aems_outset_abort_named(set, &err);
-    }
     if (!rc) {
         if (want_lsdyna)
             printf("wrote %s/%s\n", dir, AEMS_EXPORT_LSDYNA);
@@ -249,7 +205,6 @@ int aems_cli_export(int argc, char **argv)
         aems_error_print(stderr, &err); /* FILE:LINE: error: (a template) */
     else
         fprintf(stderr, "aems export: %s\n", err.message);
-    free(path);
     aems_mesh_free(mesh);
     if (rc == AEMS_OK)
         return AEMS_EXIT_OK;

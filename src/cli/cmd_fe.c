@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "aems/feresults.h"
+#include "aems/pipeline.h"
 #include "cli.h"
 
 /* Exit status when --run finds no solver (documented in --help and docs/fe-results.md). */
@@ -125,7 +126,7 @@ int aems_cli_fe(int argc, char **argv)
             return FE_EXIT_NO_SOLVER;
         }
         fprintf(stderr, "aems fe: OpenRadioss from %s: %s, %s\n", o.how, o.starter, o.engine);
-        if (aems_openradioss_run(&o, dir, (int)threads, stderr, &err) != AEMS_OK) {
+        if (aems_pipeline_openradioss(&o, dir, (int)threads, stderr, &err) != AEMS_OK) {
             fprintf(stderr, "aems fe: %s\n", err.message);
             return err.code == AEMS_ENOTFOUND ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
         }
@@ -137,7 +138,7 @@ int aems_cli_fe(int argc, char **argv)
         fprintf(stderr, "aems fe: out of memory\n");
         return AEMS_EXIT_INTERNAL;
     }
-    int rc = aems_fe_read_dir(dir, r, &err);
+    int rc = aems_pipeline_fe_read(dir, r, &err);
     if (rc != AEMS_OK) {
         fprintf(stderr, "aems fe: %s\n", err.message);
         free(r);
@@ -148,7 +149,7 @@ int aems_cli_fe(int argc, char **argv)
         fprintf(stderr, "aems fe: note: no %s/summary.json: FE side only (aems run -o %s "
                 "writes the LMS results)\n", dir, dir);
     int code = AEMS_EXIT_OK;
-    if (aems_fe_write(r, &err) != AEMS_OK) {
+    if (aems_pipeline_fe_write(r, &err) != AEMS_OK) {
         fprintf(stderr, "aems fe: %s\n", err.message);
         code = AEMS_EXIT_INTERNAL;
     } else if (json) {

@@ -8,143 +8,61 @@
 
 #include "aems/io.h"
 #include "aems/lms.h"
-#include "aems/design.h"
 #include "aems/crush.h"
 #include "aems/crush_report.h"
+#include "aems/design.h"
+#include "aems/lms_json.h"
 #include "aems/pipeline.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems lms [--r R] [--gamma G] [--v0 V] [--rho RHO] [--m1 M] [--lc1 L]\n"
-            "                [--lc2 L] [--e E] [--t-end T] [--rtol TOL] [--method M]\n"
-            "                [--dt DT] [--tuning paper|crush] [--json] [--csv FILE]\n"
-            "Simulate one LMS crash case (2DOF model, CVODE). Defaults: the paper's validation\n"
-            "case (Table 4: V0 10 m/s, m1 820 kg, rho 0.25, Lc 0.35/0.75 m, gamma 1.2, r 1.6)\n"
-            "with e = 0.5 and t_end = 0.2 s.\n"
-            "  --r R        absorbable-energy ratio E2/E1 (eq. 8)\n"
-            "  --gamma G    adjustment factor, E = 1/2 G m V0^2 (eq. 5)\n"
-            "  --v0 V       impact speed (m/s)\n"
-            "  --rho RHO    engine-to-payload mass ratio m2/m1\n"
-            "  --m1 M       payload mass (kg)\n"
-            "  --lc1 L      crushable length of the interior structure k1 (m)\n"
-            "  --lc2 L      crushable length of the foremost structure k2 (m)\n"
-            "  --e E        restitution at full crush, 0..1\n"
-            "  --t-end T    simulated time (s)\n"
-            "  --rtol TOL   CVODE relative tolerance (default 1e-10)\n"
-            "  --method M   adams (CVODE Adams, default), bdf (CVODE BDF) or taylor (aems's\n"
-            "               exact-flow Taylor series, no CVODE; rtol sets its truncation)\n"
-            "  --dt DT      CSV output interval (s, default 1e-4; events are always rows)\n"
-            "  --tuning T   paper (F̄s = F̄p/s, default) or crush: each spring the envelope of\n"
-            "               the design's tubes (built-in: Table 5 geometry), docs/crush-model.md\n"
-            "  --json       print one JSON object instead of the summary\n"
-            "  --csv FILE   write the time history (t, x, v, a, F, energies, modes) as CSV\n");
-}
+enum {
+    OPT_R = 1, OPT_GAMMA, OPT_V0, OPT_RHO, OPT_M1, OPT_LC1, OPT_LC2, OPT_E, OPT_T_END,
+    OPT_RTOL, OPT_METHOD, OPT_DT, OPT_TUNING, OPT_JSON, OPT_CSV
+};
 
-static cJSON *tuning_json(const aems_lms_tuning *t)
-{
-    cJSON *o = cJSON_CreateObject();
-    const aems_spring_tuning *s1 = &t->spring[0], *s2 = &t->spring[1];
-    cJSON_AddNumberToObject(o, "fs1_N", s1->fs_N);
-    cJSON_AddNumberToObject(o, "fp1_N", s1->fp_N);
-    cJSON_AddNumberToObject(o, "k1_N_per_m", s1->kp_N_per_m);
-    cJSON_AddNumberToObject(o, "fs2_N", s2->fs_N);
-    cJSON_AddNumberToObject(o, "fp2_N", s2->fp_N);
-    cJSON_AddNumberToObject(o, "k2_N_per_m", s2->kp_N_per_m);
-    cJSON_AddNumberToObject(o, "fp2_over_fp1", t->fp2_over_fp1);
-    cJSON_AddNumberToObject(o, "e1_J", s1->e_J);
-    cJSON_AddNumberToObject(o, "e2_J", s2->e_J);
-    cJSON_AddNumberToObject(o, "e_total_J", t->e_total_J);
-    cJSON_AddNumberToObject(o, "ke0_J", t->ke0_J);
-    cJSON_AddNumberToObject(o, "m2_kg", t->m2_kg);
-    for (int j = 0; j < 2; j++) {
-        char k[32];
-        const aems_spring_tuning *s = &t->spring[j];
-        snprintf(k, sizeof k, "dp%d_m", j + 1);
-        cJSON_AddNumberToObject(o, k, s->dp_m);
-        snprintf(k, sizeof k, "ds%d_m", j + 1);
-        cJSON_AddNumberToObject(o, k, s->ds_m);
-        snprintf(k, sizeof k, "b%d_N_per_m", j + 1);
-        cJSON_AddNumberToObject(o, k, s->b_N_per_m);
-    }
-    return o;
-}
+static const cli_option options[] = {
+    {"r", OPT_R, 0, "R", "absorbable-energy ratio E2/E1 (eq. 8)"},
+    {"gamma", OPT_GAMMA, 0, "G", "adjustment factor, E = 1/2 G m V0^2 (eq. 5)"},
+    {"v0", OPT_V0, 0, "V", "impact speed (m/s)"},
+    {"rho", OPT_RHO, 0, "RHO", "engine-to-payload mass ratio m2/m1"},
+    {"m1", OPT_M1, 0, "M", "payload mass (kg)"},
+    {"lc1", OPT_LC1, 0, "L", "crushable length of the interior structure k1 (m)"},
+    {"lc2", OPT_LC2, 0, "L", "crushable length of the foremost structure k2 (m)"},
+    {"e", OPT_E, 0, "E", "restitution at full crush, 0..1"},
+    {"t-end", OPT_T_END, 0, "T", "simulated time (s)"},
+    {"rtol", OPT_RTOL, 0, "TOL", "CVODE relative tolerance (default 1e-10)"},
+    {"method", OPT_METHOD, 0, "M",
+     "adams (CVODE Adams, default), bdf (CVODE BDF) or taylor (aems's\n"
+     "exact-flow Taylor series, no CVODE; rtol sets its truncation)"},
+    {"dt", OPT_DT, 0, "DT", "CSV output interval (s, default 1e-4; events are always rows)"},
+    {"tuning", OPT_TUNING, 0, "T",
+     "paper (F̄s = F̄p/s, default) or crush: each spring the envelope of\n"
+     "the design's tubes (built-in: Table 5 geometry), docs/crush-model.md"},
+    {"json", OPT_JSON, 0, NULL, "print one JSON object instead of the summary"},
+    {"csv", OPT_CSV, 0, "FILE", "write the time history (t, x, v, a, F, energies, modes) as CSV"},
+    {0},
+};
 
-static cJSON *metrics_json(const aems_lms_metrics *m)
-{
-    cJSON *o = cJSON_CreateObject();
-    cJSON_AddNumberToObject(o, "x1_max_m", m->x1_max_m);
-    cJSON_AddNumberToObject(o, "d1_max_m", m->d_max_m[0]);
-    cJSON_AddNumberToObject(o, "d2_max_m", m->d_max_m[1]);
-    cJSON_AddNumberToObject(o, "peak_decel_g", m->peak_decel_g);
-    cJSON_AddNumberToObject(o, "t_peak_decel_s", m->t_peak_decel_s);
-    cJSON_AddItemToObject(o, "t_yield1_s", cli_json_number(m->t_yield_s[0]));
-    cJSON_AddItemToObject(o, "t_yield2_s", cli_json_number(m->t_yield_s[1]));
-    cJSON_AddItemToObject(o, "t_full1_s", cli_json_number(m->t_full_s[0]));
-    cJSON_AddItemToObject(o, "t_full2_s", cli_json_number(m->t_full_s[1]));
-    cJSON_AddItemToObject(o, "t_v1_zero_s", cli_json_number(m->t_v1_zero_s));
-    cJSON_AddNumberToObject(o, "ke_end_J", m->ke_end_J);
-    cJSON_AddNumberToObject(o, "work1_J", m->work_J[0]);
-    cJSON_AddNumberToObject(o, "work2_J", m->work_J[1]);
-    cJSON_AddNumberToObject(o, "stored1_J", m->stored_J[0]);
-    cJSON_AddNumberToObject(o, "stored2_J", m->stored_J[1]);
-    cJSON_AddNumberToObject(o, "absorbed1_J", m->absorbed_J[0]);
-    cJSON_AddNumberToObject(o, "absorbed2_J", m->absorbed_J[1]);
-    cJSON_AddNumberToObject(o, "impact_loss_J", m->impact_loss_J);
-    cJSON_AddNumberToObject(o, "impact_dv1_m_per_s", m->impact_dv1_m_per_s);
-    cJSON_AddNumberToObject(o, "n_impacts", m->n_impacts);
-    cJSON_AddNumberToObject(o, "energy_balance_rel", m->energy_balance_rel);
-    cJSON_AddItemToObject(o, "engine_rebound_m", cli_json_number(m->engine_rebound_m));
-    cJSON_AddStringToObject(o, "crash_mode", m->crash_mode == 2 ? "CM2" : "CM1");
-    return o;
-}
+static const cli_command command = {
+    "lms", "[DESIGN] [OPTIONS]",
+    "Simulate one LMS crash case (2DOF model, CVODE). Defaults: the paper's validation\n"
+    "case (Table 4: V0 10 m/s, m1 820 kg, rho 0.25, Lc 0.35/0.75 m, gamma 1.2, r 1.6)\n"
+    "with e = 0.5 and t_end = 0.2 s (the built-in design); DESIGN: a design file's case\n"
+    "(the options below override it).\n",
+    options, NULL,
+};
 
 static cJSON *result_json(const aems_lms_case *c, const aems_lms_options *opt,
                           const aems_lms_result *r)
 {
     cJSON *root = cJSON_CreateObject();
-    cJSON *cs = cJSON_AddObjectToObject(root, "case");
-    cJSON_AddNumberToObject(cs, "v0_m_per_s", c->v0_m_per_s);
-    cJSON_AddNumberToObject(cs, "m1_kg", c->m1_kg);
-    cJSON_AddNumberToObject(cs, "rho", c->rho);
-    cJSON_AddNumberToObject(cs, "gamma", c->gamma);
-    cJSON_AddNumberToObject(cs, "r", c->r);
-    cJSON_AddNumberToObject(cs, "e", c->e_restitution);
-    cJSON_AddNumberToObject(cs, "v_lock_m_per_s", c->v_lock_m_per_s);
-    cJSON_AddNumberToObject(cs, "t_end_s", c->t_end_s);
-    for (int j = 0; j < 2; j++) {
-        char k[16];
-        const aems_spring_params *p = &c->spring[j];
-        snprintf(k, sizeof k, "k%d", j + 1);
-        cJSON *sp = cJSON_AddObjectToObject(cs, k);
-        cJSON_AddNumberToObject(sp, "lc_m", p->lc_m);
-        cJSON_AddNumberToObject(sp, "p", p->p);
-        cJSON_AddNumberToObject(sp, "q", p->q);
-        cJSON_AddNumberToObject(sp, "s", p->s);
-    }
-    cJSON_AddItemToObject(root, "tuning", tuning_json(&r->tuning));
-    cJSON_AddItemToObject(root, "metrics", metrics_json(&r->metrics));
-    cJSON *so = cJSON_AddObjectToObject(root, "solver");
-    cJSON_AddNumberToObject(so, "steps", (double)r->stats.steps);
-    cJSON_AddNumberToObject(so, "rhs_evals", (double)r->stats.rhs_evals);
-    cJSON_AddNumberToObject(so, "root_evals", (double)r->stats.root_evals);
-    cJSON_AddNumberToObject(so, "events", (double)r->stats.events);
-    cJSON_AddNumberToObject(so, "reinits", (double)r->stats.reinits);
-    cJSON_AddNumberToObject(so, "rtol", opt->rtol);
-    cJSON_AddStringToObject(so, "method", opt->method == AEMS_LMS_BDF      ? "BDF"
-                                          : opt->method == AEMS_LMS_TAYLOR ? "Taylor"
-                                                                           : "Adams");
-    cJSON *ev = cJSON_AddArrayToObject(root, "events");
-    for (size_t i = 0; i < r->n_events; i++) {
-        const aems_lms_event *e = &r->events[i];
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddNumberToObject(o, "t_s", e->t_s);
-        cJSON_AddNumberToObject(o, "spring", e->spring);
-        cJSON_AddStringToObject(o, "from", aems_spring_mode_name(e->from_mode));
-        cJSON_AddStringToObject(o, "to", aems_spring_mode_name(e->to_mode));
-        cJSON_AddNumberToObject(o, "impact_loss_J", e->impact_loss_J);
-        cJSON_AddItemToArray(ev, o);
+    if (!root || !cJSON_AddItemToObject(root, "case", aems_lms_case_json(c)) ||
+        !cJSON_AddItemToObject(root, "tuning", aems_lms_tuning_json(&r->tuning)) ||
+        !cJSON_AddItemToObject(root, "metrics", aems_lms_metrics_json(&r->metrics)) ||
+        !cJSON_AddItemToObject(root, "solver", aems_lms_solver_json(&r->stats, opt)) ||
+        !cJSON_AddItemToObject(root, "events", aems_lms_events_json(r->events, r->n_events))) {
+        cJSON_Delete(root);
+        return NULL;
     }
     return root;
 }
@@ -232,101 +150,62 @@ int aems_cli_lms(int argc, char **argv)
 {
     aems_lms_case c;
     aems_lms_options opt;
-    aems_lms_case_validation(&c);
-    aems_lms_options_default(&opt);
     int json = 0, tuning = AEMS_TUNING_PAPER;
-    const char *csv = NULL;
-    static aems_design d;
+    const char *csv = NULL, *design_file = NULL;
     static aems_crush_tuned tuned;
-    /* DESIGN (issue 4): the design file's case and options first, the options on top */
-    static const char *const lms_flags[] = {"--json", "--help", "-h", NULL};
-    const char *design_file = cli_find_design_arg(argc, argv, lms_flags);
-    if (!design_file)
-        aems_design_default(&d);
-    if (design_file) {
-        if (cli_load_design(design_file, &d) != 0)
-            return AEMS_EXIT_INPUT;
-        c = d.lms;
-        tuning = d.spring_tuning;
-        opt.rtol = d.lms_options.rtol;
-        opt.output_dt_s = d.output.history_dt_s;
-    }
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+    cli_args a;
+    static aems_design d;
+    int early = cli_begin_design(&command, argc, argv, &a, &d, &design_file);
+    if (early >= 0)
+        return early;
+    /* the design's (or the built-in) case and options first, the options on top */
+    aems_lms_options_default(&opt);
+    c = d.lms;
+    tuning = d.spring_tuning;
+    opt.rtol = d.lms_options.rtol;
+    opt.output_dt_s = d.output.history_dt_s;
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *name = a.opt[i].name, *v = a.opt[i].value;
         double *dst = NULL;
-        if (a == design_file)
-            continue;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        } else if (!strcmp(a, "--json")) {
-            json = 1;
-            continue;
-        } else if (!strcmp(a, "--csv")) {
-            if (!v || !*v) {
-                fprintf(stderr, "aems lms: --csv: missing file name\n");
+        switch (a.opt[i].key) {
+        case OPT_JSON: json = 1; continue;
+        case OPT_CSV: csv = v; continue;
+        case OPT_TUNING:
+            if (cli_parse_tuning(name, v, &tuning) != 0)
                 return AEMS_EXIT_INPUT;
-            }
-            csv = v;
-            i++;
             continue;
-        } else if (!strcmp(a, "--tuning")) {
-            if (cli_parse_tuning(a, v, &tuning) != 0)
+        case OPT_METHOD:
+            if (cli_parse_method(name, v, &opt.method) != 0)
                 return AEMS_EXIT_INPUT;
-            i++;
             continue;
-        } else if (!strcmp(a, "--method")) {
-            if (cli_parse_method(a, v, &opt.method) != 0)
-                return AEMS_EXIT_INPUT;
-            i++;
-            continue;
-        } else if (!strcmp(a, "--r")) dst = &c.r;
-        else if (!strcmp(a, "--gamma")) dst = &c.gamma;
-        else if (!strcmp(a, "--v0")) dst = &c.v0_m_per_s;
-        else if (!strcmp(a, "--rho")) dst = &c.rho;
-        else if (!strcmp(a, "--m1")) dst = &c.m1_kg;
-        else if (!strcmp(a, "--lc1")) dst = &c.spring[0].lc_m;
-        else if (!strcmp(a, "--lc2")) dst = &c.spring[1].lc_m;
-        else if (!strcmp(a, "--e")) dst = &c.e_restitution;
-        else if (!strcmp(a, "--t-end")) dst = &c.t_end_s;
-        else if (!strcmp(a, "--rtol")) dst = &opt.rtol;
-        else if (!strcmp(a, "--dt")) dst = &opt.output_dt_s;
-        else {
-            fprintf(stderr, "aems lms: unknown option '%s'\n", a);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
+        case OPT_R: dst = &c.r; break;
+        case OPT_GAMMA: dst = &c.gamma; break;
+        case OPT_V0: dst = &c.v0_m_per_s; break;
+        case OPT_RHO: dst = &c.rho; break;
+        case OPT_M1: dst = &c.m1_kg; break;
+        case OPT_LC1: dst = &c.spring[0].lc_m; break;
+        case OPT_LC2: dst = &c.spring[1].lc_m; break;
+        case OPT_E: dst = &c.e_restitution; break;
+        case OPT_T_END: dst = &c.t_end_s; break;
+        case OPT_RTOL: dst = &opt.rtol; break;
+        case OPT_DT: dst = &opt.output_dt_s; break;
+        default: continue;
         }
-        if (cli_parse_double(a, v, dst) != 0)
+        if (cli_parse_double(name, v, dst) != 0)
             return AEMS_EXIT_INPUT;
-        i++;
     }
     aems_error err;
-    aems_lms_tuning tun;
     if (tuning == AEMS_TUNING_CRUSH) {
         static aems_column_input ci;
-        if (aems_lms_case_check(&c, &err) != AEMS_OK) {
-            fprintf(stderr, "aems lms: %s\n", err.message);
-            return AEMS_EXIT_INPUT;
-        }
         aems_pipeline_column_input(&d, NULL, &ci);
         if (cli_crush_tune("aems lms", &d, &c, &ci, &tuned) != 0)
             return AEMS_EXIT_INPUT;
         c = tuned.lms;
     }
-    if (aems_lms_tune(&c, &tun, &err) != AEMS_OK) {
-        fprintf(stderr, "aems lms: %s\n", err.message);
-        return AEMS_EXIT_INPUT;
-    }
-    if (!(opt.rtol > 0.0 && opt.rtol < 1.0) || !(opt.output_dt_s > 0.0)) {
-        fprintf(stderr, "aems lms: --rtol %g / --dt %g: need 0 < rtol < 1 and dt > 0 s\n",
-                opt.rtol, opt.output_dt_s);
-        return AEMS_EXIT_INPUT;
-    }
     opt.record_history = csv != NULL;
     aems_lms_result r;
     aems_lms_result_init(&r);
-    int rc = aems_lms_simulate(&c, &opt, &r, &err);
+    int rc = aems_pipeline_lms(&c, &opt, &r, &err);
     if (rc != AEMS_OK) {
         fprintf(stderr, "aems lms: %s\n", err.message);
         aems_lms_result_free(&r);
@@ -340,9 +219,13 @@ int aems_cli_lms(int argc, char **argv)
     if (exit_code == AEMS_EXIT_OK) {
         if (json) {
             cJSON *root = result_json(&c, &opt, &r);
-            cJSON_AddStringToObject(root, "spring_tuning", tuning ? "crush" : "paper");
-            if (tuning)
-                cJSON_AddItemToObject(root, "crush_tuning", aems_crush_tuned_to_json(&tuned));
+            if (root && (!cJSON_AddStringToObject(root, "spring_tuning",
+                                                  tuning ? "crush" : "paper") ||
+                         (tuning && !cJSON_AddItemToObject(root, "crush_tuning",
+                                                           aems_crush_tuned_to_json(&tuned))))) {
+                cJSON_Delete(root);
+                root = NULL;
+            }
             if (cli_print_json(root) != 0) {
                 fprintf(stderr, "aems lms: cannot print the JSON result\n");
                 exit_code = AEMS_EXIT_INTERNAL;

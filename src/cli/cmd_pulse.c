@@ -160,9 +160,7 @@ int aems_cli_pulse(int argc, char **argv)
     double v0 = res.design.lms.v0_m_per_s;
     aems_olc_result olc;
     aems_pulse pulse;
-    rc = aems_olc_compute(decel, n, res.lms.a1_dt_s, v0, AEMS_OLC_CFC_DEFAULT, &olc, &err);
-    if (rc == AEMS_OK)
-        rc = aems_pulse_make(decel, n, res.lms.a1_dt_s, v0, cfc, dt, &pulse, &err);
+    rc = aems_pipeline_pulse(decel, n, res.lms.a1_dt_s, v0, cfc, dt, &olc, &pulse, &err);
     free(decel);
     if (rc != AEMS_OK) {
         fprintf(stderr, "aems pulse: %s\n", err.message);

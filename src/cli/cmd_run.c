@@ -1,4 +1,4 @@
-/* cli_run.c — `aems run [DESIGN.xml] [-o OUTDIR]`: the whole pipeline (issue 4). Loads the
+/* cmd_run.c — `aems run [DESIGN.xml] [-o OUTDIR]`: the whole pipeline (issue 4). Loads the
  * design (or the built-in validation case), computes every stage, then writes every output
  * into OUTDIR (default aems-out/) and prints where the report is. */
 #include <stdio.h>
@@ -9,53 +9,42 @@
 #include "aems/pipeline.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems run [DESIGN.xml] [-o OUTDIR] [--tuning paper|crush]\n"
-            "  --tuning T  LMS springs: paper (F̄s = F̄p/s) or crush (the tubes' envelopes);\n"
-            "              default: <springs tuning=\"...\"> of the design, else paper\n"
-            "  DESIGN.xml  design file (docs/design-file.md); without it the built-in\n"
-            "              paper validation case (examples/paper-validation.xml)\n"
-            "  -o OUTDIR   output folder (default aems-out)\n"
-            "writes summary.json, design.json, lms_history.csv, sweep.csv (when swept), the\n"
-            "FE decks, report.html and report.md.\n"
-            "exit status: 0 ok, 1 design verdict failed, 2 unusable input, 3 internal error\n");
-}
+enum { OPT_OUTPUT = 'o', OPT_TUNING = 1 };
+
+static const cli_option options[] = {
+    {"output", OPT_OUTPUT, 'o', "OUTDIR", "output folder (default aems-out)"},
+    {"tuning", OPT_TUNING, 0, "T",
+     "LMS springs: paper (F̄s = F̄p/s) or crush (the tubes' envelopes);\n"
+     "default: <springs tuning=\"...\"> of the design, else paper"},
+    {0},
+};
+
+static const cli_command command = {
+    "run", "[DESIGN.xml] [-o OUTDIR] [--tuning paper|crush]",
+    "  DESIGN.xml  design file (docs/design-file.md); without it the built-in\n"
+    "              paper validation case (examples/paper-validation.xml)\n",
+    options,
+    "writes summary.json, design.json, lms_history.csv, sweep.csv (when swept), the\n"
+    "FE decks, report.html and report.md.\n"
+    "exit status: 0 ok, 1 design verdict failed, 2 unusable input, 3 internal error\n",
+};
 
 int aems_cli_run(int argc, char **argv)
 {
     const char *design_path = NULL, *outdir = "aems-out";
-    int tuning = -1; /* -1: the design file's */
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        } else if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--output")) {
-            if (i + 1 >= argc || !argv[i + 1][0]) {
-                fprintf(stderr, "aems run: %s needs a folder\n", argv[i]);
-                return AEMS_EXIT_INPUT;
-            }
-            outdir = argv[++i];
-        } else if (!strcmp(argv[i], "--tuning")) {
-            if (cli_parse_tuning(argv[i], i + 1 < argc ? argv[i + 1] : NULL, &tuning) != 0)
-                return AEMS_EXIT_INPUT;
-            i++;
-        } else if (argv[i][0] == '-') {
-            fprintf(stderr, "aems run: unknown option '%s'\n", argv[i]);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
-        } else if (design_path) {
-            fprintf(stderr, "aems run: one design file only ('%s' and '%s')\n", design_path,
-                    argv[i]);
-            return AEMS_EXIT_INPUT;
-        } else {
-            design_path = argv[i];
-        }
-    }
+    cli_args a;
     static aems_design design;
-    if (cli_load_design(design_path, &design) != 0)
-        return AEMS_EXIT_INPUT;
+    int early = cli_begin_design(&command, argc, argv, &a, &design, &design_path);
+    if (early >= 0)
+        return early;
+    int tuning = -1; /* -1: the design file's */
+    for (int i = 0; i < a.n_opts; i++) {
+        if (a.opt[i].key == OPT_OUTPUT)
+            outdir = a.opt[i].value;
+        else if (a.opt[i].key == OPT_TUNING &&
+                 cli_parse_tuning(a.opt[i].name, a.opt[i].value, &tuning) != 0)
+            return AEMS_EXIT_INPUT;
+    }
     if (tuning >= 0)
         design.spring_tuning = tuning;
     static aems_pipeline_result res;

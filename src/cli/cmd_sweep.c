@@ -12,40 +12,58 @@
 #include "aems/pipeline.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems sweep [--r A:B:STEP] [--gamma A:B:STEP] [--rho LIST] [--v0 LIST]\n"
-            "                  [--csv FILE] [--json] [--map] [--threads N] [case options]\n"
-            "                  [threshold options]\n"
-            "Runs the LMS model at every grid point and chooses r and gamma (paper 3.1):\n"
-            "the feasible point with the lowest raw peak payload deceleration (tie: larger r).\n"
-            "Grids: A:B:STEP ranges and/or comma-separated values, e.g. 0.05,0.1,0.15.\n"
-            "  --r G          absorbable-energy ratio E2/E1 (default 0.3:3.0:0.1)\n"
-            "  --gamma G      adjustment factor (default 0.6:1.6:0.1)\n"
-            "  --rho G        engine-to-payload mass ratio (default 0.25)\n"
-            "  --v0 G         impact speed, m/s (default 10); springs re-tuned at every V0\n"
-            "Case (default: the paper's Table 2 preliminary case):\n"
-            "  --m1 KG (820)  --lc1 M (0.25)  --lc2 M (0.25)  --e E (0.5)  --t-end S (0.1)\n"
-            "  --rtol R       relative tolerance (default: aems lms's, 1e-10)\n"
-            "  --method M     taylor (default: exact-flow series), adams or bdf (CVODE)\n"
-            "  --tuning T     paper (F̄s = F̄p/s, default) or crush: each point's springs the\n"
-            "                 envelopes of the design's tubes (built-in: Table 5 geometry)\n"
-            "Feasibility rules (point feasible when all hold):\n"
-            "  --dr D               1: CM1 and still CM1 at r + D (default 0.1)\n"
-            "  --k1-crush-max F     2: k1 crush below F Lc1 (default 1: no full crush)\n"
-            "  --allow-k1-full      2: off\n"
-            "  --max-impact-loss F  3: impact losses <= F of 1/2 m V0^2 (default 0.05)\n"
-            "  --max-ke-end F       4: kinetic energy left at t_end <= F (default 0.01)\n"
-            "  --max-cfc-g G        5: CFC 60 peak payload deceleration <= G g (default 30)\n"
-            "Output:\n"
-            "  --csv FILE     one row per point (header with units), written atomically\n"
-            "  --json         the summary as JSON on stdout (chosen, runner_up, points,\n"
-            "                 feasible, mode_change, reason, rule_fail_count)\n"
-            "  --map          print the crash-mode map (default without --json)\n"
-            "  --threads N    worker threads (default: one per core)\n"
-            "Exit: 0 chosen, 1 no feasible point, 2 bad input, 3 internal error.\n");
-}
+enum {
+    OPT_R = 1, OPT_GAMMA, OPT_RHO, OPT_V0, OPT_M1, OPT_LC1, OPT_LC2, OPT_E, OPT_T_END,
+    OPT_RTOL, OPT_METHOD, OPT_TUNING, OPT_DR, OPT_K1_CRUSH_MAX, OPT_ALLOW_K1_FULL, OPT_MAX_IMPACT_LOSS,
+    OPT_MAX_KE_END, OPT_MAX_CFC_G, OPT_CSV, OPT_JSON, OPT_MAP, OPT_THREADS
+};
+
+static const cli_option options[] = {
+    {NULL, 0, 0, NULL, "Grids: A:B:STEP ranges and/or comma-separated values, e.g. 0.05,0.1,0.15."},
+    {"r", OPT_R, 0, "G", "absorbable-energy ratio E2/E1 (default 0.3:3.0:0.1)"},
+    {"gamma", OPT_GAMMA, 0, "G", "adjustment factor (default 0.6:1.6:0.1)"},
+    {"rho", OPT_RHO, 0, "G", "engine-to-payload mass ratio (default 0.25)"},
+    {"v0", OPT_V0, 0, "G", "impact speed, m/s (default 10); springs re-tuned at every V0"},
+    {NULL, 0, 0, NULL, "Case (default: the paper's Table 2 preliminary case):"},
+    {"m1", OPT_M1, 0, "KG", "payload mass (default 820)"},
+    {"lc1", OPT_LC1, 0, "M", "crushable length of k1 (default 0.25)"},
+    {"lc2", OPT_LC2, 0, "M", "crushable length of k2 (default 0.25)"},
+    {"e", OPT_E, 0, "E", "restitution at full crush (default 0.5)"},
+    {"t-end", OPT_T_END, 0, "S", "simulated time (default 0.1)"},
+    {"rtol", OPT_RTOL, 0, "R", "relative tolerance (default: aems lms's, 1e-10)"},
+    {"method", OPT_METHOD, 0, "M", "taylor (default: exact-flow series), adams or bdf (CVODE)"},
+    {"tuning", OPT_TUNING, 0, "T",
+     "paper (F̄s = F̄p/s, default) or crush: each point's springs the\n"
+     "envelopes of the design's tubes (built-in: Table 5 geometry)"},
+    {NULL, 0, 0, NULL, "Feasibility rules (point feasible when all hold):"},
+    {"dr", OPT_DR, 0, "D", "1: CM1 and still CM1 at r + D (default 0.1)"},
+    {"k1-crush-max", OPT_K1_CRUSH_MAX, 0, "F", "2: k1 crush below F Lc1 (default 1: no full crush)"},
+    {"allow-k1-full", OPT_ALLOW_K1_FULL, 0, NULL, "2: off"},
+    {"max-impact-loss", OPT_MAX_IMPACT_LOSS, 0, "F",
+     "3: impact losses <= F of 1/2 m V0^2 (default 0.05)"},
+    {"max-ke-end", OPT_MAX_KE_END, 0, "F", "4: kinetic energy left at t_end <= F (default 0.01)"},
+    {"max-cfc-g", OPT_MAX_CFC_G, 0, "G",
+     "5: CFC 60 peak payload deceleration <= G g (default 30)"},
+    {NULL, 0, 0, NULL, "Output:"},
+    {"csv", OPT_CSV, 0, "FILE", "one row per point (header with units), written atomically"},
+    {"json", OPT_JSON, 0, NULL,
+     "the summary as JSON on stdout (chosen, runner_up, points,\n"
+     "feasible, mode_change, reason, rule_fail_count)"},
+    {"map", OPT_MAP, 0, NULL, "print the crash-mode map (default without --json)"},
+    {"threads", OPT_THREADS, 0, "N", "worker threads (default: one per core)"},
+    {0},
+};
+
+static const cli_command command = {
+    "sweep", "[DESIGN] [--r A:B:STEP] [--gamma A:B:STEP] [--rho LIST] [--v0 LIST]\n"
+    "                  [--csv FILE] [--json] [--map] [--threads N] [case options]\n"
+    "                  [threshold options]",
+    "Runs the LMS model at every grid point and chooses r and gamma (paper 3.1):\n"
+    "the feasible point with the lowest raw peak payload deceleration (tie: larger r).\n"
+    "DESIGN: a design file's case, grids and criteria (the options below override them).\n",
+    options,
+    "Exit: 0 chosen, 1 no feasible point, 2 bad input, 3 internal error.\n",
+};
 
 /* Progress bar on stderr: points done, rate, time left; at most ~10 updates a second. */
 typedef struct progress_state {
@@ -78,26 +96,6 @@ static void progress(size_t done, size_t total, void *user)
     fprintf(stderr, "\r[%s] %zu/%zu points  %.0f points/s  %.*f s left ", bar, done, total,
             rate, left < 10.0 ? 1 : 0, left);
     fflush(stderr);
-}
-
-/* "--opt VALUE" or "--opt=VALUE": returns the value and advances *i, or NULL. */
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *matched)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    *matched = 0;
-    if (strncmp(a, name, n) != 0)
-        return NULL;
-    if (a[n] == '=') {
-        *matched = 1;
-        return a + n + 1;
-    }
-    if (a[n] != '\0')
-        return NULL;
-    *matched = 1;
-    if (*i + 1 >= argc)
-        return NULL;
-    return argv[++*i];
 }
 
 static void print_point(const char *label, const aems_sweep_result *res, long i)
@@ -145,125 +143,73 @@ int aems_cli_sweep(int argc, char **argv)
     aems_sweep_config cfg;
     aems_error err;
     aems_error_clear(&err);
-    aems_sweep_config_default(&cfg);
-    const char *csv = NULL;
+    const char *csv = NULL, *design_file = NULL;
     int json = 0, map = -1, rc = AEMS_EXIT_INPUT;
-    int have_r = 0, have_gamma = 0;
-    /* DESIGN (issue 4): the design file's case, grids and criteria first, options on top */
-    static const char *const sweep_flags[] = {"--json", "--map", "--allow-k1-full", "--help",
-                                              "-h", NULL};
-    const char *design_file = cli_find_design_arg(argc, argv, sweep_flags);
+    cli_args a;
     static aems_design d;
+    int early = cli_begin_design(&command, argc, argv, &a, &d, &design_file);
+    if (early >= 0)
+        return early;
     static aems_column_input crush_columns;
-    int tuning = AEMS_TUNING_PAPER;
-    aems_design_default(&d);
+    int tuning = d.spring_tuning;
     if (design_file) {
-        if (cli_load_design(design_file, &d) != 0) {
-            aems_sweep_config_free(&cfg);
-            return AEMS_EXIT_INPUT;
-        }
-        aems_sweep_config_free(&cfg);
+        /* the design file's case, grids and criteria first, the options on top */
         if (aems_pipeline_sweep_config(&d, &cfg, &err) != AEMS_OK) {
             fprintf(stderr, "aems sweep: %s: %s\n", design_file, err.message);
             return AEMS_EXIT_INPUT;
         }
-        have_r = have_gamma = 1; /* the design's grids, or its single r and gamma */
-        tuning = d.spring_tuning;
+    } else if (aems_sweep_config_preliminary(&cfg, &err) != AEMS_OK) {
+        fprintf(stderr, "aems sweep: %s\n", err.message);
+        return AEMS_EXIT_INTERNAL;
     }
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = NULL;
-        int m = 0;
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *name = a.opt[i].name, *v = a.opt[i].value;
         aems_sweep_grid *grid = NULL;
         double *num = NULL;
-        if (a == design_file)
-            continue;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            aems_sweep_config_free(&cfg);
-            return AEMS_EXIT_OK;
-        } else if (!strcmp(a, "--json")) {
-            json = 1;
-            continue;
-        } else if (!strcmp(a, "--map")) {
-            map = 1;
-            continue;
-        } else if (!strcmp(a, "--allow-k1-full")) {
-            cfg.rules.k1_crush_max_frac = INFINITY;
-            continue;
-        }
-        static const char *const grids[4] = {"--r", "--gamma", "--rho", "--v0"};
-        aems_sweep_grid *gp[4] = {&cfg.r, &cfg.gamma, &cfg.rho, &cfg.v0};
-        for (int k = 0; k < 4 && !m; k++) {
-            v = opt_value(argc, argv, &i, grids[k], &m);
-            if (m) {
-                grid = gp[k];
-                have_r |= k == 0;
-                have_gamma |= k == 1;
-            }
-        }
-        if (grid) {
-            if (!v) {
-                fprintf(stderr, "aems sweep: %s: missing value\n", a);
-                goto out;
-            }
-            if (aems_sweep_grid_parse(grid, v, a, &err) != AEMS_OK) {
-                fprintf(stderr, "aems sweep: %s\n", err.message);
-                goto out;
-            }
-            continue;
-        }
-        static const char *const nums[11] = {"--m1", "--lc1", "--lc2", "--e", "--t-end",
-                                             "--dr", "--k1-crush-max", "--max-impact-loss",
-                                             "--max-ke-end", "--max-cfc-g", "--rtol"};
-        double *np[11] = {&cfg.base.m1_kg, &cfg.base.spring[0].lc_m, &cfg.base.spring[1].lc_m,
-                          &cfg.base.e_restitution, &cfg.base.t_end_s, &cfg.rules.dr,
-                          &cfg.rules.k1_crush_max_frac, &cfg.rules.impact_loss_max_rel,
-                          &cfg.rules.ke_end_max_rel, &cfg.rules.cfc_peak_max_g, &cfg.lms.rtol};
-        const char *name = NULL;
-        for (int k = 0; k < 11 && !m; k++) {
-            v = opt_value(argc, argv, &i, nums[k], &m);
-            if (m) {
-                num = np[k];
-                name = nums[k];
-            }
-        }
-        if (num) {
-            if (cli_parse_double(name, v, num))
+        switch (a.opt[i].key) {
+        case OPT_JSON: json = 1; continue;
+        case OPT_MAP: map = 1; continue;
+        case OPT_ALLOW_K1_FULL: cfg.rules.k1_crush_max_frac = INFINITY; continue;
+        case OPT_CSV: csv = v; continue;
+        case OPT_TUNING:
+            if (cli_parse_tuning(name, v, &tuning))
                 goto out;
             continue;
-        }
-        if ((v = opt_value(argc, argv, &i, "--method", &m)) || m) {
-            if (cli_parse_method("--method", v, &cfg.lms.method))
+        case OPT_METHOD:
+            if (cli_parse_method(name, v, &cfg.lms.method))
                 goto out;
             continue;
-        }
-        if ((v = opt_value(argc, argv, &i, "--tuning", &m)) || m) {
-            if (cli_parse_tuning("--tuning", v, &tuning))
-                goto out;
-            continue;
-        }
-        if ((v = opt_value(argc, argv, &i, "--csv", &m)) || m) {
-            if (!v || !*v) {
-                fprintf(stderr, "aems sweep: --csv: missing file name\n");
-                goto out;
-            }
-            csv = v;
-            continue;
-        }
-        if ((v = opt_value(argc, argv, &i, "--threads", &m)) || m) {
+        case OPT_THREADS: {
             long t;
-            if (cli_parse_long("--threads", v, 0, 1024, &t))
+            if (cli_parse_long(name, v, 0, 1024, &t))
                 goto out;
             cfg.threads = (int)t;
             continue;
         }
-        fprintf(stderr, "aems sweep: unknown option '%s' (aems sweep --help)\n", a);
-        goto out;
+        case OPT_R: grid = &cfg.r; break;
+        case OPT_GAMMA: grid = &cfg.gamma; break;
+        case OPT_RHO: grid = &cfg.rho; break;
+        case OPT_V0: grid = &cfg.v0; break;
+        case OPT_M1: num = &cfg.base.m1_kg; break;
+        case OPT_LC1: num = &cfg.base.spring[0].lc_m; break;
+        case OPT_LC2: num = &cfg.base.spring[1].lc_m; break;
+        case OPT_E: num = &cfg.base.e_restitution; break;
+        case OPT_T_END: num = &cfg.base.t_end_s; break;
+        case OPT_DR: num = &cfg.rules.dr; break;
+        case OPT_K1_CRUSH_MAX: num = &cfg.rules.k1_crush_max_frac; break;
+        case OPT_MAX_IMPACT_LOSS: num = &cfg.rules.impact_loss_max_rel; break;
+        case OPT_MAX_KE_END: num = &cfg.rules.ke_end_max_rel; break;
+        case OPT_MAX_CFC_G: num = &cfg.rules.cfc_peak_max_g; break;
+        case OPT_RTOL: num = &cfg.lms.rtol; break;
+        default: continue;
+        }
+        if (grid && aems_sweep_grid_parse(grid, v, name, &err) != AEMS_OK) {
+            fprintf(stderr, "aems sweep: %s\n", err.message);
+            goto out;
+        }
+        if (num && cli_parse_double(name, v, num))
+            goto out;
     }
-    if (!have_r && aems_sweep_grid_range(&cfg.r, 0.3, 3.0, 0.1, &err) != AEMS_OK)
-        goto fail_internal;
-    if (!have_gamma && aems_sweep_grid_range(&cfg.gamma, 0.6, 1.6, 0.1, &err) != AEMS_OK)
-        goto fail_internal;
     if (map < 0)
         map = !json;
     if (tuning == AEMS_TUNING_CRUSH) {
@@ -286,7 +232,7 @@ int aems_cli_sweep(int argc, char **argv)
     }
     aems_sweep_result res;
     aems_sweep_result_init(&res);
-    int st = aems_sweep_run(&cfg, &res, &err);
+    int st = aems_pipeline_sweep(&cfg, &res, &err);
     if (ps.shown)
         fprintf(stderr, "\r%*s\r", 80, "");
     if (st != AEMS_OK) {
@@ -324,9 +270,6 @@ int aems_cli_sweep(int argc, char **argv)
     aems_sweep_result_free(&res);
     goto out;
 
-fail_internal:
-    fprintf(stderr, "aems sweep: %s\n", err.message);
-    rc = AEMS_EXIT_INTERNAL;
 out:
     aems_sweep_config_free(&cfg);
     return rc;

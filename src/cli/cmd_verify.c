@@ -6,23 +6,32 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "aems/pipeline.h"
 #include "aems/verify.h"
 #include "cli.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: aems verify DIR [--tolerance REL] [--json]\n"
-            "  Runs CalculiX (ccx on PATH) on the decks named by DIR/%s (written by\n"
-            "  'aems export --format calculix -o DIR') and compares, per member, the FE axial\n"
-            "  stiffness with n E A / l and the FE shell mass with n rho A l, and the FE total\n"
-            "  mass with the LMS mass m1 + m2.\n"
-            "  --tolerance REL  relative tolerance of every check (default %g = 1 %%)\n"
-            "  --json           print the report as JSON instead of a table\n"
-            "exit status: 0 all checks pass, 1 a check failed, 2 unusable input (no decks),\n"
-            "             3 ccx missing or an internal error\n",
-            AEMS_VERIFY_MANIFEST, AEMS_VERIFY_TOL_DEFAULT);
-}
+enum { OPT_TOLERANCE = 1, OPT_JSON };
+
+#define STR_(x) #x
+#define STR(x) STR_(x)
+
+static const cli_option options[] = {
+    {"tolerance", OPT_TOLERANCE, 0, "REL",
+     "relative tolerance of every check (default " STR(AEMS_VERIFY_TOL_DEFAULT) " = 1 %)"},
+    {"json", OPT_JSON, 0, NULL, "print the report as JSON instead of a table"},
+    {0},
+};
+
+static const cli_command command = {
+    "verify", "DIR [--tolerance REL] [--json]",
+    "  Runs CalculiX (ccx on PATH) on the decks named by DIR/" AEMS_VERIFY_MANIFEST " (written by\n"
+    "  'aems export --format calculix -o DIR') and compares, per member, the FE axial\n"
+    "  stiffness with n E A / l and the FE shell mass with n rho A l, and the FE total\n"
+    "  mass with the LMS mass m1 + m2.\n",
+    options,
+    "exit status: 0 all checks pass, 1 a check failed, 2 unusable input (no decks),\n"
+    "             3 ccx missing or an internal error\n",
+};
 
 /* A relative deviation in percent, with -0.000 shown as 0.000 (ccx prints 7 digits). */
 static double pct(double dev)
@@ -129,40 +138,33 @@ int aems_cli_verify(int argc, char **argv)
     const char *dir = NULL;
     int json = 0;
     aems_verify_options opt = {.ccx = NULL, .tol = 0.0};
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        } else if (!strcmp(argv[i], "--json")) {
+    cli_args a;
+    int early = cli_begin(&command, argc, argv, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        if (a.opt[i].key == OPT_JSON) {
             json = 1;
-        } else if (!strcmp(argv[i], "--tolerance")) {
-            if (cli_parse_double("--tolerance", i + 1 < argc ? argv[i + 1] : NULL, &opt.tol))
+        } else if (a.opt[i].key == OPT_TOLERANCE) {
+            if (cli_parse_double("--tolerance", a.opt[i].value, &opt.tol))
                 return AEMS_EXIT_INPUT;
             if (!(opt.tol > 0.0 && opt.tol < 1.0)) {
                 fprintf(stderr, "aems verify: --tolerance: %g is not in (0, 1)\n", opt.tol);
                 return AEMS_EXIT_INPUT;
             }
-            i++;
-        } else if (argv[i][0] == '-') {
-            fprintf(stderr, "aems verify: unknown option '%s'\n", argv[i]);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
-        } else if (!dir) {
-            dir = argv[i];
-        } else {
-            fprintf(stderr, "aems verify: one DIR only ('%s' and '%s')\n", dir, argv[i]);
-            return AEMS_EXIT_INPUT;
         }
     }
+    if (cli_one_positional(&command, &a, "DIR", &dir) != 0)
+        return AEMS_EXIT_INPUT;
     if (!dir) {
         fprintf(stderr, "aems verify: missing DIR\n");
-        usage(stderr);
+        cli_usage(&command, stderr);
         return AEMS_EXIT_INPUT;
     }
     aems_verify_report r;
     aems_error err;
     aems_error_clear(&err);
-    int rc = aems_verify_dir(dir, &opt, &r, &err);
+    int rc = aems_pipeline_verify(dir, &opt, &r, &err);
     if (rc != AEMS_OK) {
         fprintf(stderr, "aems verify: %s\n", err.message);
         return (rc == AEMS_ENOTFOUND || rc == AEMS_EPARSE || rc == AEMS_EINVAL)

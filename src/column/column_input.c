@@ -1,4 +1,4 @@
-/* column_input.c — the column-design input: the paper's built-in cases (Table 5) and the
+/* column_input.c — the column-design input: the paper's steel and the
  * check that rejects any input the design cannot use, naming the member and field. */
 #include "aems/column.h"
 
@@ -7,61 +7,6 @@
 #include <string.h>
 
 #define SHARE_SUM_TOL 1e-6
-
-/* Sy and E from Table 5; Su, ν and ρ are not in the paper: those of a mild deep-drawing
- * steel (Su 300 MPa bounds η at 1.67; ν 0.3; 7850 kg/m³). */
-void aems_material_paper_steel(aems_material *m)
-{
-    m->sy_Pa = 180e6;
-    m->su_Pa = 300e6;
-    m->e_Pa = 210e9;
-    m->nu = 0.3;
-    m->density_kg_per_m3 = 7850.0;
-}
-
-static void set_member(aems_member_input *m, const char *name, int region, double l_m,
-                       double share)
-{
-    memset(m, 0, sizeof *m);
-    snprintf(m->name, sizeof m->name, "%s", name);
-    m->region = region;
-    m->b_m = 0.09;
-    m->h_m = 0.15;
-    m->l_m = l_m;
-    m->c_end = 1.0;
-    m->eta = 1.0;
-    m->axis = AEMS_COLUMN_STRONG;
-    m->share = share;
-    m->count = 1;
-    m->t_given_m = 0.0;
-}
-
-/* Table 5 geometry with l = Lc of Table 4 (0.35 m region 1, 0.75 m region 2); region 1 is
- * split 5/9 : 4/9 as Table 5's thicknesses 1.5 : 1.2 mm are, region 2 evenly. */
-void aems_column_input_validation(aems_column_input *in)
-{
-    memset(in, 0, sizeof *in);
-    aems_material_paper_steel(&in->material);
-    in->section = AEMS_COLUMN_THIN;
-    in->gauge.kind = AEMS_COLUMN_GAUGE_NONE;
-    in->gauge.round = AEMS_COLUMN_GAUGE_NEAREST;
-    in->tolerance = 0.01;
-    in->fp_N[0] = NAN;
-    in->fp_N[1] = NAN;
-    in->n_members = 4;
-    set_member(&in->members[0], "k1p", 1, 0.35, 5.0 / 9.0);
-    set_member(&in->members[1], "k1ppp", 1, 0.35, 4.0 / 9.0);
-    set_member(&in->members[2], "k2p", 2, 0.75, 0.5);
-    set_member(&in->members[3], "k2pp", 2, 0.75, 0.5);
-}
-
-void aems_column_input_table5(aems_column_input *in)
-{
-    aems_column_input_validation(in);
-    static const double t_m[4] = {1.5e-3, 1.2e-3, 1.0e-3, 1.0e-3};
-    for (int i = 0; i < 4; i++)
-        in->members[i].t_given_m = t_m[i];
-}
 
 int aems_column_find_member(const aems_column_input *in, const char *name)
 {

@@ -77,13 +77,24 @@ static void add_member(aems_design *d, const char *name, int region, double t_m)
     m->t_m = t_m;
 }
 
-/* The paper's validation case: must stay identical to examples/paper-validation.xml (a test
- * compares the two). */
+/* The paper's validation case, the only definition of aems's built-in case: every stage's
+ * default derives from it (aems/pipeline.h) and examples/paper-validation.xml must load to
+ * the same design (tests/test_pipeline.c). */
 void aems_design_default(aems_design *d)
 {
     aems_design_init(d);
     snprintf(d->title, sizeof d->title, "%s", "Paper validation case (Tables 4 and 5)");
-    aems_lms_case_validation(&d->lms);
+    /* Table 4 (t_end 0.2 s: that impact lasts about 160 ms) */
+    d->lms.v0_m_per_s = 10.0;
+    d->lms.m1_kg = 820.0;
+    d->lms.rho = 0.25;
+    d->lms.gamma = 1.2;
+    d->lms.r = 1.6;
+    d->lms.e_restitution = 0.5;
+    d->lms.v_lock_m_per_s = 1e-5;
+    d->lms.t_end_s = 0.2;
+    d->lms.spring[0] = (aems_spring_params){.lc_m = 0.35, .p = 0.01, .q = 0.015, .s = 3.0};
+    d->lms.spring[1] = (aems_spring_params){.lc_m = 0.75, .p = 0.02, .q = 0.025, .s = 3.0};
     d->columns.material.sy_Pa = 180e6;
     d->columns.material.su_Pa = 300e6;
     d->columns.material.e_Pa = 210e9;

@@ -1,4 +1,4 @@
-/* fe_model.c — the FE model input (defaults of the paper's Table 5, checks), the unit
+/* fe_model.c — the FE model input (checks), the unit
  * systems of the decks and the mass bookkeeping of the FE model (docs/fe-model.md). */
 #include "aems/mesh.h"
 
@@ -54,49 +54,6 @@ int aems_units_parse(const char *s, aems_unit_system *out, aems_error *err)
     return aems_error_set(err, AEMS_EINVAL,
                           "units '%s' unknown: use si, mm-ms-kg (mm, ms, kg, kN, GPa) or "
                           "mm-s-tonne (mm, s, tonne, N, MPa)", s ? s : "(null)");
-}
-
-static void set_member(aems_fe_member *m, const char *name, int region, double t_m, double l_m)
-{
-    memset(m, 0, sizeof *m);
-    snprintf(m->name, sizeof m->name, "%s", name);
-    m->region = region;
-    m->b_m = 0.09;
-    m->h_m = 0.15;
-    m->l_m = l_m;
-    m->t_m = t_m;
-    m->count = 1;
-}
-
-/* The paper's Table 5 members with the Table 4 masses and speed (see mesh.h). */
-void aems_fe_input_default(aems_fe_input *in)
-{
-    memset(in, 0, sizeof *in);
-    snprintf(in->title, sizeof in->title, "aems front-half vehicle");
-    in->m1_kg = 820.0;
-    in->m2_kg = 0.25 * 820.0;
-    in->v0_m_per_s = 10.0;
-    in->n_members = 4;
-    set_member(&in->member[0], "k1p", 1, 1.5e-3, 0.35);
-    set_member(&in->member[1], "k1ppp", 1, 1.2e-3, 0.35);
-    set_member(&in->member[2], "k2p", 2, 1.0e-3, 0.75);
-    set_member(&in->member[3], "k2pp", 2, 1.0e-3, 0.75);
-    aems_fe_material *mat = &in->material;
-    snprintf(mat->name, sizeof mat->name, "steel");
-    mat->density_kg_m3 = 7850.0;
-    mat->e_Pa = 210e9;
-    mat->nu = 0.3;
-    mat->sy_Pa = 180e6;
-    mat->su_Pa = 300e6;
-    mat->etan_Pa = 600e6;
-    mat->n_curve = 3;
-    mat->curve_eps[0] = 0.0, mat->curve_sig_Pa[0] = 180e6;
-    mat->curve_eps[1] = 0.2, mat->curve_sig_Pa[1] = 300e6;
-    mat->curve_eps[2] = 1.0, mat->curve_sig_Pa[2] = 300e6;
-    in->element_size_m = 0.01;
-    in->gap_m = 1e-3;
-    in->t_end_s = 0.1;
-    in->units = AEMS_UNITS_DEFAULT;
 }
 
 int aems_fe_input_find(const aems_fe_input *in, const char *name)

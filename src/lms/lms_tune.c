@@ -5,30 +5,20 @@
 #include <math.h>
 #include <stdio.h>
 
-/* The paper's validation case, Table 4 (t_end 0.2 s: that impact lasts about 160 ms). */
-void aems_lms_case_validation(aems_lms_case *c)
+/* The paper's preliminary study, Table 2: a case of its own (the sweep's default), not the
+ * built-in validation case (aems_design_default): Lc1 = Lc2 = 0.25 m, t_end 0.1 s. */
+void aems_lms_case_preliminary(aems_lms_case *c, double r, double gamma)
 {
     c->v0_m_per_s = 10.0;
     c->m1_kg = 820.0;
     c->rho = 0.25;
-    c->gamma = 1.2;
-    c->r = 1.6;
+    c->gamma = gamma;
+    c->r = r;
     c->e_restitution = 0.5;
     c->v_lock_m_per_s = 1e-5;
-    c->t_end_s = 0.2;
-    c->spring[0] = (aems_spring_params){.lc_m = 0.35, .p = 0.01, .q = 0.015, .s = 3.0};
-    c->spring[1] = (aems_spring_params){.lc_m = 0.75, .p = 0.02, .q = 0.025, .s = 3.0};
-}
-
-/* The paper's preliminary study, Table 2 (Lc1 = Lc2 = 0.25 m, t_end 0.1 s). */
-void aems_lms_case_preliminary(aems_lms_case *c, double r, double gamma)
-{
-    aems_lms_case_validation(c);
-    c->r = r;
-    c->gamma = gamma;
     c->t_end_s = 0.1;
-    c->spring[0].lc_m = 0.25;
-    c->spring[1].lc_m = 0.25;
+    c->spring[0] = (aems_spring_params){.lc_m = 0.25, .p = 0.01, .q = 0.015, .s = 3.0};
+    c->spring[1] = (aems_spring_params){.lc_m = 0.25, .p = 0.02, .q = 0.025, .s = 3.0};
 }
 
 static int check_positive(double v, const char *name, aems_error *err)

@@ -197,9 +197,7 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     if (rc == AEMS_OK)
         rc = aems_layout_builtin(r->design.export_.layout, &layout, &e);
     if (rc == AEMS_OK)
-        rc = aems_mesh_build(&r->fe_in, &layout, &r->mesh, &e);
-    if (rc == AEMS_OK)
-        rc = aems_fe_mass_balance_compute(r->mesh, &r->mass, &e);
+        rc = aems_pipeline_mesh(&r->fe_in, &layout, &r->mesh, &r->mass, &e);
     if (rc != AEMS_OK) {
         stage_set(r, AEMS_STAGE_MESH, AEMS_STAGE_FAILED, "%s", e.message);
         stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_BLOCKED, "not written: the mesh failed");

@@ -56,25 +56,7 @@ static int write_decks(const aems_pipeline_result *r, const char *staging, aems_
 {
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE || !r->mesh)
         return AEMS_OK;
-    unsigned f = r->design.export_.formats;
-    aems_export_options opt = {0};
-    char p[4200];
-    int rc = AEMS_OK;
-    if (!rc && (f & AEMS_FORMAT_LSDYNA)) {
-        snprintf(p, sizeof p, "%s/%s", staging, AEMS_EXPORT_LSDYNA);
-        rc = aems_export_lsdyna(r->mesh, p, &opt, err);
-    }
-    if (!rc && (f & AEMS_FORMAT_ABAQUS)) {
-        snprintf(p, sizeof p, "%s/%s", staging, AEMS_EXPORT_ABAQUS);
-        rc = aems_export_abaqus(r->mesh, p, AEMS_EXPORT_ABAQUS_MESH, &opt, err);
-    }
-    if (!rc && (f & AEMS_FORMAT_VTU)) {
-        snprintf(p, sizeof p, "%s/%s", staging, AEMS_EXPORT_VTU);
-        rc = aems_export_vtu(r->mesh, p, &opt, err);
-    }
-    if (!rc && (f & AEMS_FORMAT_CALCULIX))
-        rc = aems_export_calculix(r->mesh, staging, &opt, err);
-    return rc;
+    return aems_pipeline_decks(r->mesh, staging, r->design.export_.formats, NULL, err);
 }
 
 int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,

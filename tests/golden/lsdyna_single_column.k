@@ -7,13 +7,13 @@ $ Mass balance (kg): LMS m1 + m2 = 820.000000 + 205.000000 = 1025.000000
 $   body lumped 818.046528 + region-1 shells 1.953472 = m1
 $   engine lumped 205.000000 + region-2 shells 0.000000 + bumper 0.000000 = m2
 *TITLE
-aems front-half vehicle
+Paper validation case (Tables 4 and 5)
 *CONTROL_UNITS
 $#  length      time      mass      temp
         mm        ms        kg         K
 *CONTROL_TERMINATION
 $#  endtim    endcyc     dtmin    endeng    endmas
-     100.0         0       0.0       0.0       0.0
+     200.0         0       0.0       0.0       0.0
 *CONTROL_TIMESTEP
 $#  dtinit    tssfac      isdo    tslimt     dt2ms      lctm     erode     ms1st
        0.0       0.9         0       0.0       0.0         0         0         0
@@ -33,22 +33,22 @@ $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
       20.0         0        -1         0         2         2         1         0
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
-       0.1         1         0         1
+       0.2         1         0         1
 *DATABASE_MATSUM
 $#      dt    binary      lcur     ioopt
-       0.1         1         0         1
+       0.2         1         0         1
 *DATABASE_RWFORC
 $#      dt    binary      lcur     ioopt
-       0.1         1         0         1
+       0.2         1         0         1
 *DATABASE_NODOUT
 $#      dt    binary      lcur     ioopt
-       0.1         1         0         1
+       0.2         1         0         1
 *DATABASE_HISTORY_NODE
 $#     id1       id2
         81        82
 *DATABASE_BINARY_D3PLOT
 $#      dt      lcdt      beam     npltc    psetid
-       2.0         0         0         0         0
+       4.0         0         0         0         0
 *MAT_PIECEWISE_LINEAR_PLASTICITY
 $#     mid        ro         e        pr      sigy      etan      fail      tdel
          1  7.85e-06     210.0       0.3      0.18       0.0       0.0       0.0
