@@ -14,7 +14,13 @@
 #include <cmocka.h>
 
 #include "aems/export.h"
+#include "aems/layout.h"
 #include "fe_testutil.h"
+
+#ifndef AEMS_VERSION
+#define AEMS_VERSION "unknown"
+#endif
+#define AEMS_TEST_VERSION AEMS_VERSION
 
 /* Field [col, col + w) of a line parsed as a number: the whole field must be a number. */
 static double fnum(const char *line, int col, int w)
@@ -129,6 +135,53 @@ static void test_every_card(void **state)
     l = data_line(f->deck, "*DATABASE_HISTORY_NODE", 0, 0);
     assert_true(fnum(l, 0, 10) == aems_mesh_ref_node(f->m, AEMS_REF_ENGINE, NULL));
     assert_true(fnum(l, 10, 10) == aems_mesh_ref_node(f->m, AEMS_REF_BODY, NULL));
+    /* the bumper reference node is the third history node (aems fe reads the bumper's travel
+     * from it) and belongs to the bumper rigid body (BUMPER_TIE, the 4th node set): no
+     * orphan node */
+    long bump = aems_mesh_ref_node(f->m, AEMS_REF_BUMPER, NULL);
+    assert_true(bump > 0);
+    assert_true(fnum(l, 20, 10) == bump);
+    l = data_line(f->deck, "*SET_NODE_LIST", 3, 1);
+    assert_true(fnum(l, 0, 10) == bump);
+    /* the aems version in the header */
+    assert_non_null(strstr(f->deck, "$ aems " AEMS_TEST_VERSION " -- LS-DYNA"));
+}
+
+/* History output every t_end / 1000 but at most every 0.1 ms: at t_end 0.2 s (the
+ * validation run of ../shared/fe-results, written with 0.2 ms) the interval is 0.1 ms,
+ * at 0.05 s it is 0.05 ms; D3PLOT stays t_end / 50. */
+static void test_history_interval(void **state)
+{
+    fixture *f = *state;
+    const double t_end[] = {0.2, 0.05, 1.0};
+    const double want_ms[] = {0.1, 0.05, 0.1};
+    for (int k = 0; k < 3; k++) {
+        aems_fe_input in;
+        aems_layout lay;
+        aems_fe_input_default(&in);
+        in.element_size_m = 0.03;
+        in.t_end_s = t_end[k];
+        assert_int_equal(aems_layout_builtin("front-half", &lay, NULL), AEMS_OK);
+        aems_mesh *m = NULL;
+        assert_int_equal(aems_mesh_build(&in, &lay, &m, NULL), AEMS_OK);
+        char path[600];
+        snprintf(path, sizeof path, "%s/h%d.k", f->dir, k);
+        aems_error err;
+        assert_int_equal(aems_export_lsdyna(m, path, NULL, &err), AEMS_OK);
+        char *deck = fe_test_slurp(path, NULL);
+        for (int c = 0; c < 4; c++) {
+            static const char *const kw[] = {"*DATABASE_GLSTAT", "*DATABASE_MATSUM",
+                                             "*DATABASE_RWFORC", "*DATABASE_NODOUT"};
+            const char *l = data_line(deck, kw[c], 0, 0);
+            if (fabs(fnum(l, 0, 10) - want_ms[k]) > 1e-12)
+                fail_msg("t_end %g s: %s dt %g ms, want %g", t_end[k], kw[c], fnum(l, 0, 10),
+                         want_ms[k]);
+        }
+        assert_true(fabs(fnum(data_line(deck, "*DATABASE_BINARY_D3PLOT", 0, 0), 0, 10) -
+                         t_end[k] * 1e3 / 50) < 1e-9);
+        free(deck);
+        aems_mesh_free(m);
+    }
 }
 
 /* Parts and sections: one of each per shell part, thickness from the design in mm. */
@@ -344,6 +397,7 @@ int main(void)
         cmocka_unit_test(test_mesh_and_mass), cmocka_unit_test(test_set_ids),
         cmocka_unit_test(test_deterministic), cmocka_unit_test(test_golden),
         cmocka_unit_test(test_column_grid),   cmocka_unit_test(test_mirrored_sets),
+        cmocka_unit_test(test_history_interval),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -230,6 +230,56 @@ static void test_read_dir(void **state)
     free(r);
 }
 
+/* A deck with the bumper reference as third history node (what aems writes since the deck
+ * fixes): region 2 crush is the engine's travel minus the bumper's, not minus the gap. A
+ * hand-made th_to_csv file: engine at x 751 mm, body 1101 mm, bumper 1 mm; at t = 1 ms the
+ * engine moved 12 mm, the body 15 mm, the bumper 2 mm (so the bumper is 1 mm past the
+ * plane x = 0: region 2 crush 10 mm, not 11 mm); at 2 ms 30, 40, 1.5 mm. */
+static void test_bumper_node(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/aems-febump-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char path[128];
+    snprintf(path, sizeof path, "%s/aems_crash.k", dir);
+    const char *deck = "*KEYWORD\n*CONTROL_UNITS\n        mm        ms        kg         K\n"
+                       "*DATABASE_HISTORY_NODE\n$#     id1       id2       id3\n"
+                       "        11        12        13\n*NODE\n"
+                       "      11   751.000000000     0.000000000   550.000000000\n"
+                       "      12  1101.000000000     0.000000000   550.000000000\n"
+                       "      13     1.000000000     0.000000000   550.000000000\n*END\n";
+    spit(path, deck, strlen(deck));
+    snprintf(path, sizeof path, "%s/aems_crashT01.csv", dir);
+    char csv[4096] = "\"time\"";
+    const long ids[] = {11, 12, 13};
+    const char *vars[] = {"DX", "VX"};
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 2; k++) {
+            char col[200];
+            snprintf(col, sizeof col, ",\"%-40s %ld %-40s %-10s \"", "DATABASE_HISTORY_NODE",
+                     ids[i], "", vars[k]);
+            strcat(csv, col);
+        }
+    strcat(csv, "\n0,0,-10,0,-10,0,-10\n1,-12,-10,-15,-10,-2,-10\n2,-30,-9,-40,-10,-1.5,0\n");
+    spit(path, csv, strlen(csv));
+    aems_fe_results *r = malloc(sizeof *r);
+    aems_error err;
+    assert_int_equal(aems_fe_read_dir(dir, r, &err), AEMS_OK);
+    assert_int_equal(r->node_bumper, 13);
+    assert_int_equal(r->fe.n, 3);
+    assert_close(r->fe.crush2[1], 0.010, 1e-12);
+    assert_close(r->fe.crush2[2], 0.0285, 1e-12);
+    assert_close(r->fe.crush1[2], 0.010, 1e-12);
+    assert_string_equal(r->note, "");
+    aems_fe_results_free(r);
+    free(r);
+    snprintf(path, sizeof path, "%s/aems_crashT01.csv", dir);
+    unlink(path);
+    snprintf(path, sizeof path, "%s/aems_crash.k", dir);
+    unlink(path);
+    rmdir(dir);
+}
+
 static void test_missing_folder(void **state)
 {
     (void)state;
@@ -272,7 +322,7 @@ int main(void)
         cmocka_unit_test(test_t01_layout),     cmocka_unit_test(test_t01_equals_csv),
         cmocka_unit_test(test_t01_truncated),  cmocka_unit_test(test_listings),
         cmocka_unit_test(test_read_dir),       cmocka_unit_test(test_missing_folder),
-        cmocka_unit_test(test_find_refuses),
+        cmocka_unit_test(test_find_refuses),   cmocka_unit_test(test_bumper_node),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -28,6 +28,9 @@ extern "C" {
 #define AEMS_EXPORT_ABAQUS "aems_crash.inp"
 #define AEMS_EXPORT_ABAQUS_MESH "aems_crash_mesh.inp"
 #define AEMS_EXPORT_VTU "aems_model.vtu"
+/* The crash decks' history output interval: t_end / 1000, but never more than this (0.1 ms:
+ * 10 kHz, what a CFC 60 channel wants whatever t_end). */
+#define AEMS_FE_HISTORY_DT_MAX_S 1e-4
 
 typedef struct aems_export_options {
     const char *templates_dir; /* NULL: the templates embedded in the library */

@@ -361,7 +361,8 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     rc |= setg(v, "wall_plus", 5.0 * a.u.length);
     rc |= setg(v, "vx", -a.in->v0_m_per_s * a.u.velocity);
     rc |= setg(v, "t_end", a.in->t_end_s * a.u.time);
-    rc |= setg(v, "dt_history", a.in->t_end_s * a.u.time / 1000);
+    rc |= setg(v, "dt_history", fmin(a.in->t_end_s / 1000, AEMS_FE_HISTORY_DT_MAX_S) * a.u.time);
+    rc |= aems_template_set(v, "aems_version", AEMS_VERSION);
     rc |= setg(v, "dt_plot", a.in->t_end_s * a.u.time / 50);
     rc |= aems_template_set(v, "front_elset", has_bumper ? "bumper" : "MEMBERS");
     rc |= aems_template_set_block(v, "mass_balance", blk_mass_balance, &a);

@@ -292,7 +292,9 @@ static int blk_sets(FILE *f, void *user, aems_error *err)
     tie_rings(d, &l, AEMS_REF_BODY);
     list_end(d, &l);
     if (d->pid_bumper) {
-        set_header(d, "*SET_NODE_LIST", d->set_bumper, "BUMPER_TIE: front rings of the tubes");
+        set_header(d, "*SET_NODE_LIST", d->set_bumper,
+                   "BUMPER_TIE: bumper reference node + front rings of the tubes");
+        list_add(d, &l, aems_mesh_ref_node(d->m, AEMS_REF_BUMPER, NULL));
         tie_rings(d, &l, AEMS_REF_BUMPER);
         list_end(d, &l);
     }
@@ -323,7 +325,8 @@ static int blk_constraints(FILE *f, void *user, aems_error *err)
         fi(d, 0, W);
     nl(d);
     if (d->pid_bumper) {
-        str(d, "*CONSTRAINED_EXTRA_NODES_SET\n$ front rings joined to the rigid bumper\n"
+        str(d, "*CONSTRAINED_EXTRA_NODES_SET\n$ bumper reference node and front rings joined to "
+               "the rigid bumper\n"
                "$#     pid      nsid\n");
         fi(d, d->pid_bumper, W), fi(d, d->set_bumper, W);
         nl(d);
@@ -429,10 +432,17 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     rc |= set_text(v, "units_time", time_name[us]);
     rc |= set_text(v, "units_mass", mass_name[us]);
     rc |= set_real(v, "t_end", d.in->t_end_s * d.u.time, &bad);
-    rc |= set_real(v, "dt_history", d.in->t_end_s * d.u.time / 1000, &bad);
+    /* history: t_end / 1000, at most AEMS_FE_HISTORY_DT_MAX_S (0.1 ms: CFC 60 wants >= 10 kHz) */
+    double dt_hist = fmin(d.in->t_end_s / 1000, AEMS_FE_HISTORY_DT_MAX_S);
+    rc |= set_real(v, "dt_history", dt_hist * d.u.time, &bad);
+    rc |= aems_template_set(v, "aems_version", AEMS_VERSION);
     rc |= set_real(v, "dt_plot", d.in->t_end_s * d.u.time / 50, &bad);
     rc |= set_int(v, "engine_node", aems_mesh_ref_node(m, AEMS_REF_ENGINE, NULL), &bad);
     rc |= set_int(v, "body_node", aems_mesh_ref_node(m, AEMS_REF_BODY, NULL), &bad);
+    if (d.pid_bumper)
+        rc |= set_int(v, "bumper_node", aems_mesh_ref_node(m, AEMS_REF_BUMPER, NULL), &bad);
+    else
+        rc |= aems_template_set(v, "bumper_node", "");
     rc |= set_int(v, "all_nodes_set", d.set_all, &bad);
     rc |= set_int(v, "member_parts_set", d.set_members, &bad);
     rc |= set_int(v, "wall_id", 1, &bad);

@@ -1,5 +1,5 @@
 *KEYWORD
-$ aems -- LS-DYNA / OpenRadioss keyword deck of the designed front structure
+$ aems {{aems_version}} -- LS-DYNA / OpenRadioss keyword deck of the designed front structure
 $ Units: {{units_name}} ({{units_description}})
 $ Template: templates/lsdyna/main.k (control cards and output requests; edit a copy and
 $ pass it with aems export --templates DIR). Mesh and design data come from aems.
@@ -28,6 +28,7 @@ $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
 *CONTROL_SHELL
 $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
       20.0         0        -1         0         2         2         1         0
+$ history at a fixed interval of at most 0.1 ms whatever t_end (CFC 60 wants >= 10 kHz)
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
 {{dt_history}}         1         0         1
@@ -41,8 +42,9 @@ $#      dt    binary      lcur     ioopt
 $#      dt    binary      lcur     ioopt
 {{dt_history}}         1         0         1
 *DATABASE_HISTORY_NODE
-$#     id1       id2
-{{engine_node}}{{body_node}}
+$ engine CG, body CG, bumper reference (aems fe reads them in this order)
+$#     id1       id2       id3
+{{engine_node}}{{body_node}}{{bumper_node}}
 *DATABASE_BINARY_D3PLOT
 $#      dt      lcdt      beam     npltc    psetid
 {{dt_plot}}         0         0         0         0

@@ -1,5 +1,5 @@
 *KEYWORD
-$ aems -- LS-DYNA / OpenRadioss keyword deck of the designed front structure
+$ aems 0.1.0 -- LS-DYNA / OpenRadioss keyword deck of the designed front structure
 $ Units: mm-ms-kg (length mm, time ms, mass kg, force kN, stress GPa, energy J)
 $ Template: templates/lsdyna/main.k (control cards and output requests; edit a copy and
 $ pass it with aems export --templates DIR). Mesh and design data come from aems.
@@ -31,6 +31,7 @@ $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
 *CONTROL_SHELL
 $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
       20.0         0        -1         0         2         2         1         0
+$ history at a fixed interval of at most 0.1 ms whatever t_end (CFC 60 wants >= 10 kHz)
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
        0.2         1         0         1
@@ -44,7 +45,8 @@ $#      dt    binary      lcur     ioopt
 $#      dt    binary      lcur     ioopt
        0.2         1         0         1
 *DATABASE_HISTORY_NODE
-$#     id1       id2
+$ engine CG, body CG, bumper reference (aems fe reads them in this order)
+$#     id1       id2       id3
         81        82
 *DATABASE_BINARY_D3PLOT
 $#      dt      lcdt      beam     npltc    psetid
