@@ -12,8 +12,7 @@ XML_LIBS   := $(shell pkg-config --libs libxml-2.0 2>/dev/null || echo -lxml2)
 
 # Include paths are scoped: a source file sees the public headers (include/), the private
 # headers of its own stage folder and the shared src/util/ ones, nothing else (issue 11).
-CPPFLAGS += -Iinclude -Isrc/util $(XML_CFLAGS) -D_POSIX_C_SOURCE=200809L \
-  -DAEMS_VERSION=\"$(VERSION)\"
+CPPFLAGS += -Iinclude -Isrc/util $(XML_CFLAGS) -D_POSIX_C_SOURCE=200809L
 CFLAGS   += -std=c17 -Wall -Wextra $(OPT) -pthread $(SAN)
 LDFLAGS  += -pthread $(SAN)
 LIBS     := -lsundials_cvode -lsundials_nvecserial -lcjson $(XML_LIBS) -lm

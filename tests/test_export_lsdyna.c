@@ -15,12 +15,9 @@
 
 #include "aems/export.h"
 #include "aems/layout.h"
+#include "aems/version.h"
 #include "fe_testutil.h"
 
-#ifndef AEMS_VERSION
-#define AEMS_VERSION "unknown"
-#endif
-#define AEMS_TEST_VERSION AEMS_VERSION
 
 /* Field [col, col + w) of a line parsed as a number: the whole field must be a number. */
 static double fnum(const char *line, int col, int w)
@@ -144,7 +141,7 @@ static void test_every_card(void **state)
     l = data_line(f->deck, "*SET_NODE_LIST", 3, 1);
     assert_true(fnum(l, 0, 10) == bump);
     /* the aems version in the header */
-    assert_non_null(strstr(f->deck, "$ aems " AEMS_TEST_VERSION " -- LS-DYNA"));
+    assert_non_null(strstr(f->deck, "$ aems " AEMS_VERSION_STRING " -- LS-DYNA"));
 }
 
 /* History output every t_end / 1000 but at most every 0.1 ms: at t_end 0.2 s (the

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "aems/template.h"
+#include "aems/version.h"
 #include "export_common.h"
 #include "fe_format.h"
 
@@ -362,7 +363,7 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     rc |= setg(v, "vx", -a.in->v0_m_per_s * a.u.velocity);
     rc |= setg(v, "t_end", a.in->t_end_s * a.u.time);
     rc |= setg(v, "dt_history", fmin(a.in->t_end_s / 1000, AEMS_FE_HISTORY_DT_MAX_S) * a.u.time);
-    rc |= aems_template_set(v, "aems_version", AEMS_VERSION);
+    rc |= aems_template_set(v, "aems_version", aems_version());
     rc |= setg(v, "dt_plot", a.in->t_end_s * a.u.time / 50);
     rc |= aems_template_set(v, "front_elset", has_bumper ? "bumper" : "MEMBERS");
     rc |= aems_template_set_block(v, "mass_balance", blk_mass_balance, &a);

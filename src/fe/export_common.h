@@ -3,11 +3,6 @@
 #ifndef AEMS_EXPORT_COMMON_H
 #define AEMS_EXPORT_COMMON_H
 
-/* The aems version the decks' headers name (the Makefile's VERSION). */
-#ifndef AEMS_VERSION
-#define AEMS_VERSION "unknown"
-#endif
-
 #include <stdio.h>
 
 #include "aems/error.h"

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "aems/template.h"
+#include "aems/version.h"
 #include "export_common.h"
 #include "fe_format.h"
 
@@ -435,7 +436,7 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     /* history: t_end / 1000, at most AEMS_FE_HISTORY_DT_MAX_S (0.1 ms: CFC 60 wants >= 10 kHz) */
     double dt_hist = fmin(d.in->t_end_s / 1000, AEMS_FE_HISTORY_DT_MAX_S);
     rc |= set_real(v, "dt_history", dt_hist * d.u.time, &bad);
-    rc |= aems_template_set(v, "aems_version", AEMS_VERSION);
+    rc |= aems_template_set(v, "aems_version", aems_version());
     rc |= set_real(v, "dt_plot", d.in->t_end_s * d.u.time / 50, &bad);
     rc |= set_int(v, "engine_node", aems_mesh_ref_node(m, AEMS_REF_ENGINE, NULL), &bad);
     rc |= set_int(v, "body_node", aems_mesh_ref_node(m, AEMS_REF_BODY, NULL), &bad);
