@@ -15,6 +15,7 @@
 
 #include "aems/export.h"
 #include "aems/layout.h"
+#include "aems/pipeline.h"
 #include "aems/version.h"
 #include "fe_testutil.h"
 

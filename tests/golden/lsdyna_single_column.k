@@ -34,16 +34,16 @@ $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
 $ history at a fixed interval of at most 0.1 ms whatever t_end (CFC 60 wants >= 10 kHz)
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
-       0.2         1         0         1
+       0.1         1         0         1
 *DATABASE_MATSUM
 $#      dt    binary      lcur     ioopt
-       0.2         1         0         1
+       0.1         1         0         1
 *DATABASE_RWFORC
 $#      dt    binary      lcur     ioopt
-       0.2         1         0         1
+       0.1         1         0         1
 *DATABASE_NODOUT
 $#      dt    binary      lcur     ioopt
-       0.2         1         0         1
+       0.1         1         0         1
 *DATABASE_HISTORY_NODE
 $ engine CG, body CG, bumper reference (aems fe reads them in this order)
 $#     id1       id2       id3
