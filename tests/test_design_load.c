@@ -511,9 +511,129 @@ static void test_file_errors(void **state)
     assert_diag(&g, 1, "more than the 4194304 a design file may hold");
 }
 
+
+/* The paper's file with `from` replaced by `to` (the first occurrence). */
+static char *example_with(const char *from, const char *to)
+{
+    FILE *fp = fopen("examples/paper-validation.xml", "rb");
+    assert_non_null(fp);
+    static char in[16384];
+    size_t n = fread(in, 1, sizeof in - 1, fp);
+    fclose(fp);
+    in[n] = '\0';
+    const char *at = strstr(in, from);
+    assert_non_null(at);
+    size_t len = n - strlen(from) + strlen(to) + 1;
+    char *out = malloc(len);
+    assert_non_null(out);
+    snprintf(out, len, "%.*s%s%s", (int)(at - in), in, to, at + strlen(from));
+    return out;
+}
+
+/* "V000...0" with `zeros` zeros after the text v (a longer spelling of the same number). */
+static char *padded(const char *v, size_t zeros)
+{
+    char *s = malloc(strlen(v) + zeros + 1);
+    assert_non_null(s);
+    strcpy(s, v);
+    memset(s + strlen(v), '0', zeros);
+    s[strlen(v) + zeros] = '\0';
+    return s;
+}
+
+/* Issue 12 F03, F04, F19: long number text is read whole, never cut (3.5 m was read as
+ * 0.35 m at 128 characters, r from 1.6 as 0.16 at 64, a values list lost its tail at 8192,
+ * count "0...01" was 0 at 32). */
+static void test_long_numbers_read_whole(void **state)
+{
+    (void)state;
+    static aems_design d;
+    static aems_design_diags diags;
+    char buf[2048];
+    aems_error e;
+    /* lc = 3.5000...0 m (200 characters) */
+    char *num = padded("3.5", 197);
+    snprintf(buf, sizeof buf, "<lc unit=\"m\">%s</lc>", num);
+    char *x = example_with("<lc unit=\"m\">0.35</lc>", buf);
+    assert_int_equal(aems_design_load_memory("lc.xml", x, strlen(x), &d, &diags, &e), AEMS_OK);
+    assert_true(d.lms.spring[0].lc_m == 3.5);
+    free(x);
+    free(num);
+    /* m1 = 0.82000...0 kg: the same 0.82 kg */
+    num = padded("0.82", 300);
+    snprintf(buf, sizeof buf, "<m1 unit=\"kg\">%s</m1>", num);
+    x = example_with("<m1 unit=\"kg\">820</m1>", buf);
+    assert_int_equal(aems_design_load_memory("m1.xml", x, strlen(x), &d, &diags, &e), AEMS_OK);
+    assert_true(d.lms.m1_kg == 0.82);
+    free(x);
+    free(num);
+    /* a sweep range whose from is 1.6 spelt with 100 characters, and a values list of 801
+     * values (about 13 000 characters) */
+    num = padded("1.6", 97);
+    snprintf(buf, sizeof buf, "</energy><sweep><r from=\"%s\" to=\"1.7\" step=\"0.1\"/></sweep>",
+             num);
+    x = example_with("<r>1.6</r>", "");
+    char *y = malloc(strlen(x) + 64000);
+    assert_non_null(y);
+    const char *cut = strstr(x, "</energy>");
+    assert_non_null(cut);
+    sprintf(y, "%.*s%s%s", (int)(cut - x), x, buf, cut + strlen("</energy>"));
+    assert_int_equal(aems_design_load_memory("r.xml", y, strlen(y), &d, &diags, &e), AEMS_OK);
+    assert_int_equal(d.sweep.r.n, 2);
+    assert_true(d.sweep.r.values[0] == 1.6);
+    free(num);
+    char list[16384] = "";
+    size_t used = 0;
+    for (int i = 0; i < 801; i++)
+        used += (size_t)snprintf(list + used, sizeof list - used, "%s%.15f", i ? " " : "",
+                                 1.6 + i * 0.001125);
+    assert_true(used > 8192 && used < sizeof list);
+    snprintf(buf, sizeof buf, "%s", "");
+    char *z = malloc(strlen(x) + sizeof list + 256);
+    assert_non_null(z);
+    sprintf(z, "%.*s</energy><sweep><r values=\"%s\"/></sweep>%s", (int)(cut - x), x, list,
+            cut + strlen("</energy>"));
+    assert_int_equal(aems_design_load_memory("v.xml", z, strlen(z), &d, &diags, &e), AEMS_OK);
+    assert_int_equal(d.sweep.r.n, 801);
+    assert_true(fabs(d.sweep.r.values[800] - (1.6 + 800 * 0.001125)) < 1e-12);
+    free(z);
+    free(y);
+    free(x);
+    /* count="0...01" (40 characters) is 1 */
+    x = example_with("<member name=\"k1p\" region=\"1\">",
+                     "<member name=\"k1p\" region=\"0000000000000000000000000000000000000001\" "
+                     "count=\"0000000000000000000000000000000000000001\">");
+    assert_int_equal(aems_design_load_memory("c.xml", x, strlen(x), &d, &diags, &e), AEMS_OK);
+    assert_int_equal(d.columns.members[0].count, 1);
+    assert_int_equal(d.columns.members[0].region, 1);
+    free(x);
+}
+
+/* F02: CR-only line ends count as line ends (the error is on line 9, not 1); F19: UTF-32 is
+ * named, not "Document is empty". */
+static void test_cr_line_ends_and_utf32(void **state)
+{
+    (void)state;
+    static aems_design d;
+    aems_error e;
+    char *x = example_with("<m1 unit=\"kg\">820</m1>", "<m1 unit=\"kg\">-1</m1>");
+    for (char *c = x; *c; c++)
+        if (*c == '\n')
+            *c = '\r';
+    assert_int_equal(aems_design_load_memory("cr.xml", x, strlen(x), &d, NULL, &e), AEMS_EPARSE);
+    assert_int_equal(e.line, 9);
+    free(x);
+    const char utf32[] = {'\xff', '\xfe', 0, 0, '<', 0, 0, 0, 'a', 0, 0, 0};
+    assert_int_equal(aems_design_load_memory("u.xml", utf32, sizeof utf32, &d, NULL, &e),
+                     AEMS_EPARSE);
+    assert_non_null(strstr(e.message, "UTF-32"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_long_numbers_read_whole),
+        cmocka_unit_test(test_cr_line_ends_and_utf32),
         cmocka_unit_test(test_base_loads_and_converts),
         cmocka_unit_test(test_validation_example_is_default),
         cmocka_unit_test(test_preliminary_example_sweeps),

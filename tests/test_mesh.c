@@ -277,8 +277,11 @@ static void test_design_layout_mismatch(void **state)
     aems_mesh *m;
     aems_fe_input_default(&in);
     assert_int_equal(aems_layout_builtin("front-half-mirrored", &l, &err), AEMS_OK);
-    assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EDESIGN); /* count 1 vs 2 */
+    /* count 1 vs 2: unusable input (issue 12 F12: exit 2), naming the member as subject */
+    assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
     assert_non_null(strstr(errtext(&err), "count n = 1"));
+    assert_int_equal(err.subject_kind, AEMS_SUBJECT_MEMBER);
+    assert_string_equal(err.subject, "k1p");
     assert_int_equal(aems_layout_builtin("front-half", &l, &err), AEMS_OK);
     in.member[3].region = 1; /* k2pp moved to region 1 */
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EDESIGN);

@@ -67,6 +67,10 @@ void aems_error_locate(aems_error *err, const char *file, int line);
 /* Name what err is about (kind aems_error_subject_kind; subject and field nullable). */
 void aems_error_set_subject(aems_error *err, int kind, const char *subject, const char *field);
 
+/* Name member as err's subject (AEMS_SUBJECT_MEMBER) and return code, for
+ * `return aems_error_member(err, m->name, aems_error_set(err, ...))`. */
+int aems_error_member(aems_error *err, const char *member, int code);
+
 /* The one rendering of an error, as one printable line without a newline:
  *   "FILE:LINE: error: MESSAGE"   file and line known
  *   "FILE: error: MESSAGE"        file known, line not

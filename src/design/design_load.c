@@ -7,6 +7,7 @@
 #include "aems/design.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
@@ -236,29 +237,85 @@ static int line_of(const xmlNode *n)
     return n ? (int)xmlGetLineNo(n) : 0;
 }
 
-/* Copy the element's text (trimmed) into buf. */
-static void text_of(xmlNodePtr n, char *buf, size_t size)
+static int is_blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* The element's whole text, trimmed, in a string to free() (never cut; "" when out of
+ * memory, which then reads as a missing value). */
+static char *text_dup(const xmlNode *n)
 {
     xmlChar *t = xmlNodeGetContent(n);
     const char *s = t ? (const char *)t : "";
-    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+    while (is_blank(*s))
         s++;
-    snprintf(buf, size, "%s", s);
-    size_t len = strlen(buf);
-    while (len && (buf[len - 1] == ' ' || buf[len - 1] == '\t' || buf[len - 1] == '\n' ||
-                   buf[len - 1] == '\r'))
-        buf[--len] = '\0';
+    size_t len = strlen(s);
+    while (len && is_blank(s[len - 1]))
+        len--;
+    char *out = malloc(len + 1);
+    if (out) {
+        memcpy(out, s, len);
+        out[len] = '\0';
+    }
     xmlFree(t);
+    return out ? out : calloc(1, 1);
 }
 
-static int attr_of(xmlNodePtr n, const char *name, char *buf, size_t size)
+/* Copy the element's text (trimmed) into buf, for names and words (numbers are read from
+ * text_dup, whole). Text that does not fit is an error at the element, never silently cut. */
+static void text_of(loader *L, xmlNodePtr n, char *buf, size_t size)
+{
+    char *t = text_dup(n);
+    if (!t) {
+        buf[0] = '\0';
+        return;
+    }
+    size_t len = strlen(t);
+    if (len >= size && L)
+        diag_el(L, n, "element '%s': the text has %zu characters, more than the %zu it may "
+                "have", (const char *)n->name, len, size - 1);
+    snprintf(buf, size, "%s", t);
+    free(t);
+}
+
+/* Copy attribute `name` of n into buf: 1 if given, 0 if not. A value that does not fit is an
+ * error at the element (recorded when L is given), never silently cut. */
+static int attr_of(loader *L, xmlNodePtr n, const char *name, char *buf, size_t size)
 {
     xmlChar *v = xmlGetProp(n, (const xmlChar *)name);
     if (!v)
         return 0;
+    size_t len = strlen((const char *)v);
+    if (len >= size && L)
+        diag_el(L, n, "element '%s', attribute '%s': the value has %zu characters, more than "
+                "the %zu it may have", (const char *)n->name, name, len, size - 1);
     snprintf(buf, size, "%s", (const char *)v);
     xmlFree(v);
     return 1;
+}
+
+/* The whole value of attribute `name` of n in a string to free(), or NULL if not given. */
+static char *prop_dup(xmlNodePtr n, const char *name)
+{
+    xmlChar *v = xmlGetProp(n, (const xmlChar *)name);
+    if (!v)
+        return NULL;
+    char *out = strdup((const char *)v);
+    xmlFree(v);
+    return out ? out : calloc(1, 1);
+}
+
+/* A whole number in decimal (leading zeros allowed), clamped to [INT_MIN, INT_MAX] so that
+ * a range check refuses it; 0 for text that is not one (the schema refused it already). */
+static int whole_number(const char *s)
+{
+    char *end;
+    errno = 0;
+    long long v = strtoll(s, &end, 10);
+    if (end == s)
+        return 0;
+    return v > INT_MAX ? INT_MAX : v < INT_MIN ? INT_MIN : (int)v;
 }
 
 /* One finite number from text; 0 on failure. */
@@ -327,7 +384,7 @@ typedef struct unit_ref {
 
 static int unit_of(loader *L, xmlNodePtr n, aems_dim dim, unit_ref *u)
 {
-    int has = attr_of(n, "unit", u->buf, sizeof u->buf);
+    int has = attr_of(L, n, "unit", u->buf, sizeof u->buf);
     u->unit = has ? u->buf : NULL;
     if (aems_unit_factor(dim, u->unit) != 0.0)
         return 1;
@@ -358,22 +415,32 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
     *out = NAN; /* unusable until read: the cross-field checks skip a NaN */
     if (is_bad(L, n))
         return -1; /* the schema already said what is wrong with it */
-    char text[128];
-    text_of(n, text, sizeof text);
+    char *text = text_dup(n); /* the whole number: never cut */
     double v;
-    if (!parse_number(text, &v)) {
-        diag_el(L, n, "element '%s': '%s' is not a finite number", name, text);
+    if (!text || !parse_number(text, &v)) {
+        diag_el(L, n, "element '%s': '%s' is not a finite number", name, text ? text : "");
+        free(text);
         return -1;
     }
     unit_ref u;
-    if (!unit_of(L, n, dim, &u))
-        return -1;
-    double si = si_of(dim, &u, v);
-    if (!isfinite(si) || !in_range(si, range)) {
-        diag_el(L, n, "element '%s': %s%s%s %s", name, text, u.unit ? " " : "",
-             u.unit ? u.unit : "", range_text(range));
+    if (!unit_of(L, n, dim, &u)) {
+        free(text);
         return -1;
     }
+    double si = si_of(dim, &u, v);
+    if (!isfinite(si)) {
+        diag_el(L, n, "element '%s': %s%s%s is too large: not a finite number in SI units",
+                name, text, u.unit ? " " : "", u.unit ? u.unit : "");
+        free(text);
+        return -1;
+    }
+    if (!in_range(si, range)) {
+        diag_el(L, n, "element '%s': %s%s%s %s", name, text, u.unit ? " " : "",
+             u.unit ? u.unit : "", range_text(range));
+        free(text);
+        return -1;
+    }
+    free(text);
     *out = si;
     return 1;
 }
@@ -390,27 +457,24 @@ static void need_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim di
     }
 }
 
-/* A whitespace-separated list of numbers in unit u, to SI; returns the count or -1. */
+/* A whitespace-separated list of numbers in unit u, to SI; returns the count or -1. Each
+ * number is read whole where it stands (never copied into a buffer that could cut it). */
 static int parse_list(const char *s, aems_dim dim, const unit_ref *u, double *out, size_t max)
 {
     size_t n = 0;
-    while (*s) {
-        while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+    for (;;) {
+        while (is_blank(*s))
             s++;
         if (!*s)
             break;
-        char tok[64];
-        size_t k = 0;
-        while (*s && *s != ' ' && *s != '\t' && *s != '\n' && *s != '\r') {
-            if (k + 1 < sizeof tok)
-                tok[k++] = *s;
-            s++;
-        }
-        tok[k] = '\0';
-        double v;
-        if (!parse_number(tok, &v) || n >= max)
+        char *end;
+        errno = 0;
+        double v = strtod(s, &end);
+        if (end == s || (*end && !is_blank(*end)) || !isfinite(v) ||
+            (errno == ERANGE && fabs(v) > 1.0) || n >= max)
             return -1;
         out[n++] = si_of(dim, u, v);
+        s = end;
     }
     return (int)n;
 }
@@ -431,39 +495,39 @@ static void get_axis(loader *L, xmlNodePtr parent, const char *name, aems_dim di
     unit_ref u = {.unit = NULL};
     if (dim != AEMS_DIM_RATIO && !unit_of(L, n, dim, &u))
         return;
-    char buf[8192], sfrom[64], sto[64], sstep[64];
-    int has_from = attr_of(n, "from", sfrom, sizeof sfrom);
-    int has_to = attr_of(n, "to", sto, sizeof sto);
-    int has_step = attr_of(n, "step", sstep, sizeof sstep);
-    int has_values = attr_of(n, "values", buf, sizeof buf);
+    /* the whole attribute values: a number or a list is never cut */
+    char *sfrom = prop_dup(n, "from"), *sto = prop_dup(n, "to"), *sstep = prop_dup(n, "step");
+    char *buf = prop_dup(n, "values");
+    int has_from = sfrom != NULL, has_to = sto != NULL, has_step = sstep != NULL;
+    int has_values = buf != NULL;
     int line = line_of(n);
     if (has_values && (has_from || has_to || has_step)) {
         diag(L, line, "element '%s', attribute 'values': give either values or from/to/step, "
              "not both", name);
-        return;
+        goto done;
     }
     if (has_values) {
         int k = parse_list(buf, dim, &u, a->values, AEMS_DESIGN_MAX_VALUES);
         if (k <= 0) {
             diag(L, line, "element '%s', attribute 'values': need 1 to %d finite numbers",
                  name, AEMS_DESIGN_MAX_VALUES);
-            return;
+            goto done;
         }
         for (int i = 0; i < k; i++)
             if (!(a->values[i] > 0.0)) {
                 diag(L, line, "element '%s', attribute 'values': value %d is %g: every value "
                      "must be > 0", name, i + 1, a->values[i]);
-                return;
+                goto done;
             }
         a->swept = 1;
         a->is_range = 0;
         a->n = (size_t)k;
-        return;
+        goto done;
     }
     if (!has_from || !has_to || !has_step) {
         diag(L, line, "element '%s': attribute '%s' is missing (a range needs from, to and "
              "step; or give values)", name, !has_from ? "from" : !has_to ? "to" : "step");
-        return;
+        goto done;
     }
     double from, to, step;
     int bad = 0;
@@ -480,16 +544,16 @@ static void get_axis(loader *L, xmlNodePtr parent, const char *name, aems_dim di
         bad = 1;
     }
     if (bad)
-        return;
+        goto done;
     if (to < from) {
         diag(L, line, "element '%s', attribute 'to': %s is below from = %s", name, sto, sfrom);
-        return;
+        goto done;
     }
     double count = floor((to - from) / step + 1e-9) + 1.0;
     if (count > AEMS_DESIGN_MAX_VALUES) {
         diag(L, line, "element '%s', attribute 'step': %s gives %.0f points, more than the %d "
              "one axis may hold", name, sstep, count, AEMS_DESIGN_MAX_VALUES);
-        return;
+        goto done;
     }
     a->swept = 1;
     a->is_range = 1;
@@ -503,24 +567,29 @@ static void get_axis(loader *L, xmlNodePtr parent, const char *name, aems_dim di
         snprintf(num, sizeof num, "%.12g", from + (double)i * step);
         a->values[i] = si_of(dim, &u, strtod(num, NULL));
     }
+done:
+    free(sfrom);
+    free(sto);
+    free(sstep);
+    free(buf);
 }
 
 /* "VALUE UNIT" of a quantity element as the file gives it, for messages. */
 static void qty_text(xmlNodePtr n, char *buf, size_t size)
 {
-    char text[64], unit[64];
-    text_of(n, text, sizeof text);
-    if (attr_of(n, "unit", unit, sizeof unit))
-        snprintf(buf, size, "%s %s", text, unit);
+    char *text = text_dup(n), unit[64];
+    if (attr_of(NULL, n, "unit", unit, sizeof unit))
+        snprintf(buf, size, "%s %s", text ? text : "", unit);
     else
-        snprintf(buf, size, "%s", text);
+        snprintf(buf, size, "%s", text ? text : "");
+    free(text);
 }
 
-static void get_name(xmlNodePtr parent, const char *name, char *out, size_t size)
+static void get_name(loader *L, xmlNodePtr parent, const char *name, char *out, size_t size)
 {
     xmlNodePtr n = child(parent, name);
     if (n)
-        text_of(n, out, size);
+        text_of(L, n, out, size);
 }
 
 /* ---- sections of the file -------------------------------------------------------------- */
@@ -577,13 +646,14 @@ static void read_energy_sweep(loader *L, xmlNodePtr root, aems_design *d)
     aems_design_fixed_axes(d);
     xmlNodePtr th = child(sweep, "threads");
     if (th && !is_bad(L, th)) {
-        char t[32];
-        text_of(th, t, sizeof t);
+        char *t = text_dup(th);
         double v;
-        if (!parse_number(t, &v) || v < 0 || v > 256 || v != floor(v))
-            diag_el(L, th, "element 'threads': '%s' must be a whole number in [0, 256]", t);
+        if (!t || !parse_number(t, &v) || v < 0 || v > 256 || v != floor(v))
+            diag_el(L, th, "element 'threads': '%s' must be a whole number in [0, 256]",
+                    t ? t : "");
         else
             s->threads = (int)v;
+        free(t);
     }
     xmlNodePtr cr = child(sweep, "criteria");
     if (cr) {
@@ -598,7 +668,7 @@ static void read_energy_sweep(loader *L, xmlNodePtr root, aems_design *d)
         xmlNodePtr k1 = child(cr, "allow-k1-full");
         if (k1) {
             char t[16];
-            text_of(k1, t, sizeof t);
+            text_of(L, k1, t, sizeof t);
             c->allow_k1_full = !strcmp(t, "true") || !strcmp(t, "1");
         }
     }
@@ -622,16 +692,21 @@ static void read_member(loader *L, xmlNodePtr n, aems_design *d, int *share_give
     aems_design_member *m = &c->members[c->n_members];
     memset(m, 0, sizeof *m);
     m->line = line_of(n);
-    attr_of(n, "name", m->name, sizeof m->name);
-    char buf[32];
-    m->region = attr_of(n, "region", buf, sizeof buf) ? atoi(buf) : 0;
-    m->count = attr_of(n, "count", buf, sizeof buf) ? atoi(buf) : 1;
+    attr_of(L, n, "name", m->name, sizeof m->name);
+    /* whole numbers read whole: "0001" is 1, and no value is cut to a buffer's length */
+    char *sregion = prop_dup(n, "region"), *scount = prop_dup(n, "count");
+    m->region = sregion ? whole_number(sregion) : 0;
+    m->count = scount ? whole_number(scount) : 1;
+    free(scount);
     if (m->region != 1 && m->region != 2) {
         if (!is_bad(L, n))
-            diag(L, m->line, "element 'member', attribute 'region': '%s' must be 1 or 2", buf);
+            diag(L, m->line, "element 'member', attribute 'region': '%s' must be 1 or 2",
+                 sregion ? sregion : "");
+        free(sregion);
         L->members_dropped |= 1;
         return;
     }
+    free(sregion);
     need_qty(L, n, "b", AEMS_DIM_LENGTH, R_POS, &m->b_m);
     need_qty(L, n, "h", AEMS_DIM_LENGTH, R_POS, &m->h_m);
     if (get_qty(L, n, "l", AEMS_DIM_LENGTH, R_POS, &m->l_m) != 1)
@@ -643,7 +718,7 @@ static void read_member(loader *L, xmlNodePtr n, aems_design *d, int *share_give
     xmlNodePtr ax = child(n, "axis");
     if (ax) {
         char t[16];
-        text_of(ax, t, sizeof t);
+        text_of(L, ax, t, sizeof t);
         m->axis = parse_axis_name(t);
     }
     c->n_members++;
@@ -663,7 +738,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
     aems_design_columns *c = &d->columns;
     xmlNodePtr mat = child(cols, "material");
     if (mat) {
-        attr_of(mat, "name", c->material.name, sizeof c->material.name);
+        attr_of(L, mat, "name", c->material.name, sizeof c->material.name);
         need_qty(L, mat, "yield", AEMS_DIM_STRESS, R_POS, &c->material.sy_Pa);
         get_qty(L, mat, "ultimate", AEMS_DIM_STRESS, R_POS, &c->material.su_Pa);
         need_qty(L, mat, "modulus", AEMS_DIM_STRESS, R_POS, &c->material.e_Pa);
@@ -682,11 +757,11 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
         diag_el(L, cols, "element 'columns': element 'material' is missing");
     }
     char t[32] = "";
-    get_name(cols, "section", t, sizeof t);
+    get_name(L, cols, "section", t, sizeof t);
     if (t[0])
         c->section = strcmp(t, "thin") == 0 ? AEMS_SECTION_THIN : AEMS_SECTION_EXACT;
     t[0] = '\0';
-    get_name(cols, "axis", t, sizeof t);
+    get_name(L, cols, "axis", t, sizeof t);
     if (t[0])
         c->axis = parse_axis_name(t);
     get_qty(L, cols, "end-condition", AEMS_DIM_RATIO, R_POS, &c->end_condition_c);
@@ -695,7 +770,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
     xmlNodePtr g = child(cols, "gauge");
     if (g) {
         char r[16];
-        if (attr_of(g, "rounding", r, sizeof r))
+        if (attr_of(L, g, "rounding", r, sizeof r))
             c->gauge.rounding = strcmp(r, "up") == 0 ? AEMS_ROUND_UP : AEMS_ROUND_NEAREST;
         xmlNodePtr list = child(g, "list");
         if (get_qty(L, g, "step", AEMS_DIM_LENGTH, R_POS, &c->gauge.step_m) == 1) {
@@ -703,9 +778,8 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
         } else if (list && !is_bad(L, list)) {
             unit_ref u;
             int unit_ok = unit_of(L, list, AEMS_DIM_LENGTH, &u);
-            char buf[4096];
-            text_of(list, buf, sizeof buf);
-            int k = unit_ok ? parse_list(buf, AEMS_DIM_LENGTH, &u, c->gauge.list_m,
+            char *buf = text_dup(list);
+            int k = !buf ? -1 : unit_ok ? parse_list(buf, AEMS_DIM_LENGTH, &u, c->gauge.list_m,
                                          AEMS_DESIGN_MAX_GAUGES) : 0;
             if (unit_ok && k <= 0) {
                 diag_el(L, list, "element 'list': need 1 to %d finite thicknesses",
@@ -722,6 +796,7 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
                         break;
                     }
             }
+            free(buf);
         }
     }
     int shares[3] = {0, 0, 0}, members[3] = {0, 0, 0};
@@ -761,8 +836,8 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
     if (!ex)
         return;
     aems_design_export *e = &d->export_;
-    get_name(ex, "layout", e->layout, sizeof e->layout);
-    get_name(ex, "units", e->units, sizeof e->units);
+    get_name(L, ex, "layout", e->layout, sizeof e->layout);
+    get_name(L, ex, "units", e->units, sizeof e->units);
     aems_error le;
     aems_layout layout;
     xmlNodePtr ln = child(ex, "layout");
@@ -775,10 +850,10 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
         diag_el(L, un, "element 'units': %s (or default)", le.message);
     xmlNodePtr f = child(ex, "formats");
     if (f && !is_bad(L, f)) {
-        char buf[256];
-        text_of(f, buf, sizeof buf);
+        char *buf = text_dup(f), *save = NULL;
         unsigned bits = 0;
-        for (char *tok = strtok(buf, " \t\r\n"); tok; tok = strtok(NULL, " \t\r\n")) {
+        for (char *tok = buf ? strtok_r(buf, " \t\r\n", &save) : NULL; tok;
+             tok = strtok_r(NULL, " \t\r\n", &save)) {
             if (!strcmp(tok, "lsdyna")) bits |= AEMS_FORMAT_LSDYNA;
             else if (!strcmp(tok, "abaqus")) bits |= AEMS_FORMAT_ABAQUS;
             else if (!strcmp(tok, "calculix")) bits |= AEMS_FORMAT_CALCULIX;
@@ -788,6 +863,7 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
                       "calculix, vtu, all)", tok);
         }
         e->formats = bits;
+        free(buf);
     }
     if (get_qty(L, ex, "element-size", AEMS_DIM_LENGTH, R_POS, &e->element_size_m) == 1 &&
         e->element_size_m < ELEMENT_SIZE_MIN_M) {
@@ -803,7 +879,7 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
 /* Convert a schema-valid tree into the design, recording every value error. */
 static void read_design(loader *L, xmlNodePtr root, aems_design *d)
 {
-    get_name(root, "title", d->title, sizeof d->title);
+    get_name(L, root, "title", d->title, sizeof d->title);
     xmlNodePtr veh = child(root, "vehicle");
     if (!veh && !is_bad(L, root))
         diag_el(L, root, "element 'aems-design': element 'vehicle' is missing");
@@ -820,7 +896,7 @@ static void read_design(loader *L, xmlNodePtr root, aems_design *d)
         read_spring(L, springs, "k1", &d->lms.spring[0]);
         read_spring(L, springs, "k2", &d->lms.spring[1]);
         char tu[16];
-        if (attr_of(springs, "tuning", tu, sizeof tu)) /* the schema allows paper|crush */
+        if (attr_of(L, springs, "tuning", tu, sizeof tu)) /* the schema allows paper|crush */
             d->spring_tuning = strcmp(tu, "crush") == 0 ? AEMS_DESIGN_TUNING_CRUSH
                                                         : AEMS_DESIGN_TUNING_PAPER;
     }
@@ -1000,6 +1076,51 @@ static void first_error_to(const loader *L, aems_error *err, int code)
     }
 }
 
+/* A UTF-32 document (by its byte-order mark or by "<" as four bytes): libxml2 cannot read
+ * it and would call it empty. */
+static int is_utf32(const char *data, size_t len)
+{
+    const unsigned char *p = (const unsigned char *)data;
+    if (len < 4)
+        return 0;
+    static const unsigned char sig[4][4] = {
+        {0x00, 0x00, 0xFE, 0xFF}, {0xFF, 0xFE, 0x00, 0x00}, /* BOM, big and little endian */
+        {0x00, 0x00, 0x00, 0x3C}, {0x3C, 0x00, 0x00, 0x00}, /* "<" without a BOM */
+    };
+    for (int i = 0; i < 4; i++)
+        if (memcmp(p, sig[i], 4) == 0)
+            return 1;
+    return 0;
+}
+
+/* XML reads a lone CR as a line end (XML 1.0 §2.11) but libxml2 counts only LF, so a file
+ * with CR-only line ends (classic Mac) put every error on line 1. When the file holds a lone
+ * CR and is in an encoding where byte 0x0D is always CR (not UTF-16: no NUL byte in its first
+ * four), *out is a copy with each lone CR made LF (the parsed content is the same, as the
+ * parser normalises CR to LF anyway) and CRLF kept; else *out is NULL. -1: out of memory. */
+static int lone_cr_to_lf(const char *data, size_t len, char **out)
+{
+    *out = NULL;
+    if (len >= 2 && ((unsigned char)data[0] == 0xFE || (unsigned char)data[0] == 0xFF))
+        return 0; /* a UTF-16 byte-order mark */
+    if (memchr(data, '\0', len < 4 ? len : 4))
+        return 0; /* UTF-16 without a mark */
+    const char *cr = memchr(data, '\r', len);
+    while (cr && (size_t)(cr - data) + 1 < len && cr[1] == '\n')
+        cr = memchr(cr + 2, '\r', len - (size_t)(cr + 2 - data));
+    if (!cr)
+        return 0;
+    char *copy = malloc(len ? len : 1);
+    if (!copy)
+        return -1;
+    memcpy(copy, data, len);
+    for (size_t i = 0; i < len; i++)
+        if (copy[i] == '\r' && !(i + 1 < len && copy[i + 1] == '\n'))
+            copy[i] = '\n';
+    *out = copy;
+    return 0;
+}
+
 int aems_design_load_memory(const char *name, const char *data, size_t len, aems_design *d,
                             aems_design_diags *diags, aems_error *err)
 {
@@ -1016,10 +1137,24 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
         first_error_to(&L, err, AEMS_EPARSE);
         return AEMS_EPARSE;
     }
+    if (is_utf32(data, len)) {
+        diag(&L, 1, "the file is UTF-32, which this XML reader does not read: save it as "
+             "UTF-8 (or UTF-16)");
+        first_error_to(&L, err, AEMS_EPARSE);
+        return AEMS_EPARSE;
+    }
+    char *lf = NULL;
+    const char *text = data;
+    if (lone_cr_to_lf(data, len, &lf) < 0)
+        return file_error(err, AEMS_ENOMEM, L.file, "out of memory");
+    if (lf)
+        text = lf;
     xmlInitParser();
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
-    if (!ctxt)
+    if (!ctxt) {
+        free(lf);
         return file_error(err, AEMS_ENOMEM, L.file, "out of memory");
+    }
     ctxt->_private = &L;
     L.ctxt = ctxt;
     ctxt->sax->internalSubset = on_doctype;
@@ -1027,7 +1162,10 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
     xmlStructuredErrorFunc old_fn = xmlStructuredError;
     void *old_ctx = xmlStructuredErrorContext;
     xmlSetStructuredErrorFunc(&L, on_xml_error);
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, data, (int)len, L.file, NULL, XML_PARSE_NONET);
+    /* XML_PARSE_BIG_LINES: lines past 65535 are reported as they are, not as 65535 */
+    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, text, (int)len, L.file, NULL,
+                                      XML_PARSE_NONET | XML_PARSE_BIG_LINES);
+    free(lf);
     xmlSetStructuredErrorFunc(old_ctx, old_fn);
     int wellformed = ctxt->wellFormed && doc && !L.doctype_seen;
     L.ctxt = NULL;
@@ -1049,7 +1187,7 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
         char version[16] = "";
         if (rc == AEMS_OK && root && !L.bad_overflow &&
             strcmp((const char *)root->name, "aems-design") == 0 &&
-            attr_of(root, "version", version, sizeof version) && strcmp(version, "1") == 0) {
+            attr_of(&L, root, "version", version, sizeof version) && strcmp(version, "1") == 0) {
             L.root_line = line_of(root);
             read_design(&L, root, d);
             check_sizes(&L, root, d);

@@ -111,25 +111,25 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
     for (size_t i = 0; i < in->n_members; i++) {
         const aems_fe_member *m = &in->member[i];
         if (!good_name(m->name))
-            return aems_error_set(err, AEMS_EINVAL,
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
                                   "member %zu: name '%s' must be letters, digits, '_' or '-'", i,
-                                  m->name);
+                                  m->name));
         if (aems_fe_input_find(in, m->name) != (int)i)
-            return aems_error_set(err, AEMS_EINVAL, "member %s: name given twice", m->name);
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: name given twice", m->name));
         if (m->region != 1 && m->region != 2)
-            return aems_error_set(err, AEMS_EINVAL, "member %s: region %d must be 1 or 2",
-                                  m->name, m->region);
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: region %d must be 1 or 2",
+                                  m->name, m->region));
         if (!positive(m->b_m) || !positive(m->h_m) || !positive(m->l_m))
-            return aems_error_set(err, AEMS_EINVAL,
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
                                   "member %s: b = %g m, h = %g m, l = %g m must be > 0", m->name,
-                                  m->b_m, m->h_m, m->l_m);
+                                  m->b_m, m->h_m, m->l_m));
         if (!positive(m->t_m) || 2 * m->t_m >= fmin(m->b_m, m->h_m))
-            return aems_error_set(err, AEMS_EINVAL,
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
                                   "member %s: thickness t = %g m must be > 0 and < min(b, h)/2 "
-                                  "= %g m", m->name, m->t_m, fmin(m->b_m, m->h_m) / 2);
+                                  "= %g m", m->name, m->t_m, fmin(m->b_m, m->h_m) / 2));
         if (m->count < 1 || m->count > 2)
-            return aems_error_set(err, AEMS_EINVAL, "member %s: count %d must be 1 or 2",
-                                  m->name, m->count);
+            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: count %d must be 1 or 2",
+                                  m->name, m->count));
     }
     const aems_fe_material *mat = &in->material;
     if (!positive(mat->density_kg_m3) || !positive(mat->e_Pa) || !positive(mat->sy_Pa))

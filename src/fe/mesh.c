@@ -105,14 +105,19 @@ static int match_layout(const aems_fe_input *in, const aems_layout *l, aems_erro
                                   tu->segment[0].member);
     }
     for (size_t i = 0; i < in->n_members; i++) {
+        /* the input does not fit the layout: unusable input (AEMS_EINVAL), at the member */
         if (instances[i] == 0)
-            return aems_error_set(err, AEMS_EDESIGN, "member %s is not placed by layout %s",
-                                  in->member[i].name, l->name);
+            return aems_error_member(err, in->member[i].name,
+                                     aems_error_set(err, AEMS_EINVAL,
+                                                    "member %s is not placed by layout %s",
+                                                    in->member[i].name, l->name));
         if (instances[i] != in->member[i].count)
-            return aems_error_set(err, AEMS_EDESIGN,
-                                  "member %s: the design has count n = %d but layout %s places "
-                                  "%d instance(s)", in->member[i].name, in->member[i].count,
-                                  l->name, instances[i]);
+            return aems_error_member(err, in->member[i].name,
+                                     aems_error_set(err, AEMS_EINVAL,
+                                                    "member %s: the design has count n = %d but "
+                                                    "layout %s places %d instance(s)",
+                                                    in->member[i].name, in->member[i].count,
+                                                    l->name, instances[i]));
     }
     return AEMS_OK;
 }

@@ -186,6 +186,22 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     return AEMS_OK;
 }
 
+/* Point a stage's error about a member (its subject) at that member's <member> line of the
+ * design file; returns the line (0: not a member, built in, or not in the design). */
+static int locate_member(const aems_design *d, aems_error *e)
+{
+    if (e->subject_kind != AEMS_SUBJECT_MEMBER)
+        return 0;
+    for (size_t i = 0; i < d->columns.n_members; i++) {
+        const aems_design_member *m = &d->columns.members[i];
+        if (m->line > 0 && strcmp(m->name, e->subject) == 0) {
+            aems_error_locate(e, d->source, m->line);
+            return m->line;
+        }
+    }
+    return 0;
+}
+
 /* Stage 6: the implicit shell mesh on the design's layout and the mass balance (Table 3). */
 static int locate_member(const aems_design *d, aems_error *e);
 
@@ -199,6 +215,7 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     if (rc == AEMS_OK)
         rc = aems_pipeline_mesh(&r->fe_in, &layout, &r->mesh, &r->mass, &e);
     if (rc != AEMS_OK) {
+        r->error_line = locate_member(&r->design, &e); /* a member the layout cannot take */
         stage_set(r, AEMS_STAGE_MESH, AEMS_STAGE_FAILED, "%s", e.message);
         stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_BLOCKED, "not written: the mesh failed");
         r->verdict_pass = 0;
@@ -215,22 +232,6 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
               r->design.export_.layout, r->mesh_nodes, r->mesh_elements, r->mass.total_kg);
     stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_DONE, "written with the other outputs");
     return AEMS_OK;
-}
-
-/* Point a stage's error about a member (its subject) at that member's <member> line of the
- * design file; returns the line (0: not a member, built in, or not in the design). */
-static int locate_member(const aems_design *d, aems_error *e)
-{
-    if (e->subject_kind != AEMS_SUBJECT_MEMBER)
-        return 0;
-    for (size_t i = 0; i < d->columns.n_members; i++) {
-        const aems_design_member *m = &d->columns.members[i];
-        if (m->line > 0 && strcmp(m->name, e->subject) == 0) {
-            aems_error_locate(e, d->source, m->line);
-            return m->line;
-        }
-    }
-    return 0;
 }
 
 int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_error *err)

@@ -88,6 +88,12 @@ size_t aems_utf8_len(const unsigned char *p)
     return len;
 }
 
+int aems_error_member(aems_error *err, const char *member, int code)
+{
+    aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, member, NULL);
+    return code;
+}
+
 /* ---- rendering ------------------------------------------------------------------------- */
 
 typedef struct sink {
