@@ -35,7 +35,7 @@ assert "runner-up r 1.5, gamma 1.2" in d["reason"], d["reason"]
 PYEOF
 
 # 2. CSV: header with units, one row per point, identical on 1 thread
-head -n 1 "$tmp/t2.csv" | grep -q "^index,r,gamma,rho,v0_m_per_s,.*peak_decel_g,.*cfc60_peak_g,clip3ms_g,x1_max_m" \
+head -n 1 "$tmp/t2.csv" | grep -q "^index,r,gamma,rho,v0_m_per_s,.*peak_decel_g,.*cfc60_peak_g,clip3ms_g,olc_g,x1_max_m" \
   || fail "CSV header: $(head -n 1 "$tmp/t2.csv")"
 [ "$(wc -l <"$tmp/t2.csv")" -eq 309 ] || fail "CSV has $(wc -l <"$tmp/t2.csv") lines, want 309"
 "$AEMS" sweep --threads 1 --csv "$tmp/t1.csv" >"$tmp/t1.out" || fail "1-thread sweep exit $?"

@@ -113,6 +113,56 @@ static void test_thresholds_are_inputs(void **state)
 
 /* Rule 2: k1 reaching full crush (a finite t_full,1) fails; INFINITY turns the rule off; a
  * crush fraction of 0.5 fails a 0.4 ceiling. */
+/* Rule 6 (issue 14): the OLC ceiling, off by default. With OLC = 0.3 peak (gamma 1.2: r 1.5
+ * 14.4 g, r 1.6 13.846 g) a 14 g ceiling keeps only r 1.6 (no runner-up), 13.8 g removes
+ * both; an OLC that was not reached (NAN) fails the rule when it is on and is ignored when
+ * it is off. */
+static void test_rule6_olc(void **state)
+{
+    (void)state;
+    aems_sweep_result res;
+    aems_sweep_rules rules;
+    aems_sweep_rules_default(&rules);
+    assert_true(rules.olc_max_g == 0.0);
+    build(&res);
+    for (size_t i = 0; i < res.n_points; i++)
+        res.points[i].metrics.olc_g = 0.3 * res.points[i].metrics.peak_decel_g;
+    long r16 = (long)aems_sweep_index(&res, 2, 1, 0, 0), r15 = r16 - 1;
+    res.points[0].metrics.olc_g = NAN; /* gamma 1.0, r 1.4: not reached */
+    assert_int_equal(aems_sweep_select(&res, &rules, NULL), AEMS_OK);
+    assert_int_equal(res.chosen, r16);
+    assert_int_equal(res.runner_up, r15);
+    assert_int_equal(res.rule_fail_count[5], 0);
+    char d[128];
+    aems_sweep_rule_describe(&rules, 6, d, sizeof d);
+    assert_string_equal(d, "rule 6: off (no OLC limit)");
+    rules.olc_max_g = 14.0;
+    assert_int_equal(aems_sweep_select(&res, &rules, NULL), AEMS_OK);
+    assert_int_equal(res.chosen, r16);
+    assert_int_equal(res.runner_up, -1);
+    assert_int_equal(res.n_feasible, 1);
+    /* OLC > 14 g: 0.3 * 100 gamma / (1 + r) > 14 for gamma 1.2 at r 1.4, 1.5 and gamma 1.0
+     * at r 1.4 (12.5 g, but NAN) -> 3 points */
+    assert_int_equal(res.rule_fail_count[5], 3);
+    assert_int_equal(res.points[r15].failed_rule, 6);
+    aems_sweep_rule_describe(&rules, 6, d, sizeof d);
+    assert_string_equal(d, "rule 6: occupant load criterion (OLC) <= 14 g");
+    rules.olc_max_g = 13.8;
+    assert_int_equal(aems_sweep_select(&res, &rules, NULL), AEMS_OK);
+    assert_int_equal(res.chosen, -1);
+    assert_non_null(strstr(res.reason, "failing rule 1..6: 4, 0, 5, 1, 0, 4"));
+    res.points[r16].metrics.olc_g = NAN; /* a not-reached OLC fails an active rule 6 */
+    rules.olc_max_g = 20.0;
+    assert_int_equal(aems_sweep_select(&res, &rules, NULL), AEMS_OK);
+    assert_int_equal(res.chosen, r15);
+    assert_int_equal(res.points[r16].failed_rule, 6);
+    aems_error err;
+    rules.olc_max_g = -1.0;
+    assert_int_equal(aems_sweep_select(&res, &rules, &err), AEMS_EINVAL);
+    assert_non_null(strstr(err.message, "rule 6"));
+    aems_sweep_result_free(&res);
+}
+
 static void test_rule2_and_failed_runs(void **state)
 {
     (void)state;
@@ -176,7 +226,7 @@ static void test_nothing_feasible_message(void **state)
     assert_non_null(strstr(res.reason, "no feasible point among 10"));
     assert_non_null(strstr(res.reason, "rule 3: impact (bottoming-out) loss <= 0.5 %"));
     assert_non_null(strstr(res.reason, "(10 points)"));
-    assert_non_null(strstr(res.reason, "rule 1..5: 4, 0, 10, 1, 0"));
+    assert_non_null(strstr(res.reason, "rule 1..6: 4, 0, 10, 1, 0, 0"));
     aems_sweep_result_free(&res);
 }
 
@@ -218,6 +268,7 @@ int main(void)
         cmocka_unit_test(test_choice_and_runner_up),
         cmocka_unit_test(test_thresholds_are_inputs),
         cmocka_unit_test(test_rule2_and_failed_runs),
+        cmocka_unit_test(test_rule6_olc),
         cmocka_unit_test(test_nothing_feasible_message),
         cmocka_unit_test(test_tie_goes_to_larger_r),
     };

@@ -139,6 +139,13 @@ typedef struct aems_lms_metrics {
     /* --- additive fields (issue 2) --- */
     int n_impacts;                 /* rigid-stop impacts applied (each contact hit counts) */
     double ke0_J;                  /* 1/2 m V0^2, the reference of energy_balance_rel */
+    /* --- additive fields (issue 14) --- */
+    double olc_g;                  /* occupant load criterion of the payload pulse (Euro NCAP
+                                    * TB 027, aems_olc_compute of aems/pulse.h, CFC 180 pulse
+                                    * by default): filled by aems_pipeline_lms, aems run and
+                                    * the sweep, not by aems_lms_simulate; NAN when not
+                                    * computed or when the occupant does not travel 300 mm
+                                    * relative to the vehicle within t_end */
 } aems_lms_metrics;
 
 /* Solver statistics of one run. */

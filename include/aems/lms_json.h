@@ -23,7 +23,8 @@ struct cJSON *aems_lms_tuning_json(const aems_lms_tuning *t);
 
 /* The metrics: x1_max_m, d1/d2_max_m, peak_decel_g, t_peak_decel_s, t_yield1/2_s,
  * t_full1/2_s, t_v1_zero_s, ke_end_J, work1/2_J, stored1/2_J, absorbed1/2_J, impact_loss_J,
- * impact_dv1_m_per_s, n_impacts, energy_balance_rel, engine_rebound_m, crash_mode "CM1" or
+ * impact_dv1_m_per_s, n_impacts, energy_balance_rel, engine_rebound_m, olc_g (null when
+ * not computed or not reached), crash_mode "CM1" or
  * "CM2". */
 struct cJSON *aems_lms_metrics_json(const aems_lms_metrics *m);
 

@@ -108,6 +108,8 @@ typedef struct aems_pipeline_result {
     int crush_checked;           /* 1 when `crush` holds the crush check of the columns */
     aems_crush_design_check crush; /* the tubes against the springs, at the LMS closing speeds */
     aems_tuning_side tunings[2]; /* [0] paper, [1] crush: side by side */
+    /* --- additive fields (issue 14) --- */
+    aems_olc_result olc;         /* the OLC of the payload pulse (CFC 180; lms.metrics.olc_g) */
 } aems_pipeline_result;
 
 void aems_pipeline_result_init(aems_pipeline_result *r);

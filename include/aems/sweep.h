@@ -12,7 +12,10 @@
  *      and no t_full,1 within t_end; a fraction > 1 switches the rule off);
  *   3. kinetic energy lost in rigid-stop impacts <= impact_loss_max_rel * 1/2 m V0^2;
  *   4. kinetic energy left at t_end <= ke_end_max_rel * 1/2 m V0^2;
- *   5. CFC 60 filtered payload deceleration peak <= cfc_peak_max_g.
+ *   5. CFC 60 filtered payload deceleration peak <= cfc_peak_max_g;
+ *   6. (optional, off by default) occupant load criterion (OLC, Euro NCAP TB 027, on the
+ *      CFC olc_cfc_class pulse, 180 by default) <= olc_max_g; a point whose occupant does
+ *      not travel 300 mm within t_end has no OLC and fails the rule when it is on.
  *
  * Points are stored in a fixed order whatever the number of threads: r varies fastest, then
  * γ, then ρ, then V0: index = ((iv0 * n_rho + irho) * n_gamma + igamma) * n_r + ir. The
@@ -68,11 +71,14 @@ typedef struct aems_sweep_rules {
     double impact_loss_max_rel;  /* rule 3: impact loss / (1/2 m V0^2) (default 0.05) */
     double ke_end_max_rel;       /* rule 4: KE at t_end / (1/2 m V0^2) (default 0.01) */
     double cfc_peak_max_g;       /* rule 5: CFC 60 peak deceleration in g (default 30) */
+    /* --- additive fields (issue 14) --- */
+    double olc_max_g;            /* rule 6: OLC in g; 0 (the default) or INFINITY: rule off */
 } aems_sweep_rules;
 
-#define AEMS_SWEEP_N_RULES 5
+#define AEMS_SWEEP_N_RULES 6
 
-/* Δr 0.1, k1 crush fraction 1, 5 % impact loss, 1 % KE left, 30 g CFC 60 peak. */
+/* Δr 0.1, k1 crush fraction 1, 5 % impact loss, 1 % KE left, 30 g CFC 60 peak, no OLC
+ * limit. */
 void aems_sweep_rules_default(aems_sweep_rules *r);
 
 /* Refuse a threshold that is NAN or negative (INFINITY switches rules 2-5 off), or a Δr
@@ -103,6 +109,9 @@ typedef struct aems_sweep_config {
     const aems_column_input *crush_columns; /* non-NULL: crush tuning, each point's springs
                                              * the envelopes of these members (caller-owned) */
     aems_crush_design_options crush;        /* its settings (aems_crush_design_options_default) */
+    /* --- additive fields (issue 14) --- */
+    double olc_cfc_class;      /* SAE J211 class of the OLC's pulse (default 180, TB 027; 60
+                                * selectable; 0: unfiltered) */
 } aems_sweep_config;
 
 /* The sweep's integration method: the exact-flow Taylor series (aems/lms.h), ~8x cheaper per
@@ -113,7 +122,8 @@ typedef struct aems_sweep_config {
 
 /* Defaults: base = aems_lms_case_preliminary(1.6, 1.2) (paper Table 2, t_end 0.1 s), empty
  * grids, default rules, aems_lms_options_default with method AEMS_SWEEP_METHOD and history
- * at cfc_dt_s, CFC 60 at 10 kHz, 3 ms clip, threads 0 (all cores), no progress. */
+ * at cfc_dt_s, CFC 60 at 10 kHz, 3 ms clip, OLC on CFC 180, threads 0 (all cores), no
+ * progress. */
 void aems_sweep_config_default(aems_sweep_config *c);
 
 /* aems_sweep_config_default plus the paper's Table 2 grid: r 0.3:3.0:0.1, γ 0.6:1.6:0.1. */
@@ -124,11 +134,12 @@ void aems_sweep_config_free(aems_sweep_config *c);
 
 /* ---- results --------------------------------------------------------------------------- */
 
-/* failed_rule values besides 1..5 */
+/* failed_rule values besides 1..AEMS_SWEEP_N_RULES */
 #define AEMS_SWEEP_FEASIBLE 0
 #define AEMS_SWEEP_RUN_FAILED (-1) /* the LMS run failed (status holds the code) */
 
-/* One grid point: the inputs, every LMS metric and the sweep's own measures. */
+/* One grid point: the inputs, every LMS metric (metrics.olc_g: the OLC on the CFC
+ * olc_cfc_class pulse, NAN when not reached) and the sweep's own measures. */
 typedef struct aems_sweep_point {
     double r, gamma, rho, v0_m_per_s;
     int status;                 /* AEMS_OK, or the LMS run's error code */
@@ -142,8 +153,8 @@ typedef struct aems_sweep_point {
     double impact_loss_rel;     /* impact_loss_J / ke0_J */
     double ke_end_rel;          /* ke_end_J / ke0_J */
     int crash_mode_dr;          /* crash mode at r + dr (rule 1); 0 = not needed or failed */
-    unsigned fail_mask;         /* bit k-1 set when rule k fails (all five evaluated) */
-    int failed_rule;            /* first failed rule 1..5, AEMS_SWEEP_FEASIBLE, or _RUN_FAILED */
+    unsigned fail_mask;         /* bit k-1 set when rule k fails (all six evaluated) */
+    int failed_rule;            /* first failed rule 1..6, AEMS_SWEEP_FEASIBLE, or _RUN_FAILED */
 } aems_sweep_point;
 
 /* For each (γ, ρ, V0) row: the smallest r on the grid whose point is CM2 (NAN if none). */

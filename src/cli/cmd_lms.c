@@ -102,6 +102,11 @@ static void print_summary(const aems_lms_case *c, const aems_lms_result *r)
            m->d_max_m[1]);
     printf("  peak payload deceleration %.5f g at %.6f ms\n", m->peak_decel_g,
            m->t_peak_decel_s * 1e3);
+    if (isfinite(m->olc_g))
+        printf("  occupant load criterion (OLC, TB 027, CFC 180 pulse) %.4f g\n", m->olc_g);
+    else
+        printf("  occupant load criterion (OLC): not reached (the occupant travels less than "
+               "300 mm within t_end)\n");
     printf("  t_yield,1 %s, t_yield,2 %s\n", ms(m->t_yield_s[0], b1, sizeof b1),
            ms(m->t_yield_s[1], b2, sizeof b2));
     printf("  t_full,1 %s, t_full,2 %s\n", ms(m->t_full_s[0], b1, sizeof b1),

@@ -15,7 +15,7 @@
 enum {
     OPT_R = 1, OPT_GAMMA, OPT_RHO, OPT_V0, OPT_M1, OPT_LC1, OPT_LC2, OPT_E, OPT_T_END,
     OPT_RTOL, OPT_METHOD, OPT_TUNING, OPT_DR, OPT_K1_CRUSH_MAX, OPT_ALLOW_K1_FULL, OPT_MAX_IMPACT_LOSS,
-    OPT_MAX_KE_END, OPT_MAX_CFC_G, OPT_CSV, OPT_JSON, OPT_MAP, OPT_THREADS
+    OPT_MAX_KE_END, OPT_MAX_CFC_G, OPT_MAX_OLC_G, OPT_OLC_CFC, OPT_CSV, OPT_JSON, OPT_MAP, OPT_THREADS
 };
 
 static const cli_option options[] = {
@@ -44,6 +44,10 @@ static const cli_option options[] = {
     {"max-ke-end", OPT_MAX_KE_END, 0, "F", "4: kinetic energy left at t_end <= F (default 0.01)"},
     {"max-cfc-g", OPT_MAX_CFC_G, 0, "G",
      "5: CFC 60 peak payload deceleration <= G g (default 30)"},
+    {"max-olc-g", OPT_MAX_OLC_G, 0, "G",
+     "6: occupant load criterion (OLC, Euro NCAP TB 027) <= G g\n"
+     "(default 0: off; an OLC not reached within t_end fails it)"},
+    {"olc-cfc", OPT_OLC_CFC, 0, "C", "SAE J211 class of the OLC's pulse: 180 (default), 60, 0 raw"},
     {NULL, 0, 0, NULL, "Output:"},
     {"csv", OPT_CSV, 0, "FILE", "one row per point (header with units), written atomically"},
     {"json", OPT_JSON, 0, NULL,
@@ -105,10 +109,13 @@ static void print_point(const char *label, const aems_sweep_result *res, long i)
         return;
     }
     const aems_sweep_point *p = &res->points[i];
+    char olc[32] = "not reached";
+    if (isfinite(p->metrics.olc_g))
+        snprintf(olc, sizeof olc, "%.4g g", p->metrics.olc_g);
     printf("%-10s r %g, gamma %g, rho %g, V0 %g m/s: peak %.4g g (CFC 60 %.4g g, 3 ms clip "
-           "%.4g g), x1_max %.4g m, delta1_max %.4g m, CM%d\n",
+           "%.4g g, OLC %s), x1_max %.4g m, delta1_max %.4g m, CM%d\n",
            label, p->r, p->gamma, p->rho, p->v0_m_per_s, p->metrics.peak_decel_g,
-           p->cfc_peak_g, p->clip3ms_g, p->metrics.x1_max_m, p->metrics.d_max_m[0],
+           p->cfc_peak_g, p->clip3ms_g, olc, p->metrics.x1_max_m, p->metrics.d_max_m[0],
            p->metrics.crash_mode);
 }
 
@@ -200,6 +207,8 @@ int aems_cli_sweep(int argc, char **argv)
         case OPT_MAX_IMPACT_LOSS: num = &cfg.rules.impact_loss_max_rel; break;
         case OPT_MAX_KE_END: num = &cfg.rules.ke_end_max_rel; break;
         case OPT_MAX_CFC_G: num = &cfg.rules.cfc_peak_max_g; break;
+        case OPT_MAX_OLC_G: num = &cfg.rules.olc_max_g; break;
+        case OPT_OLC_CFC: num = &cfg.olc_cfc_class; break;
         case OPT_RTOL: num = &cfg.lms.rtol; break;
         default: continue;
         }

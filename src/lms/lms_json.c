@@ -93,7 +93,7 @@ cJSON *aems_lms_metrics_json(const aems_lms_metrics *m)
          add_num(o, "impact_dv1_m_per_s", m->impact_dv1_m_per_s) &&
          add_num(o, "n_impacts", m->n_impacts) &&
          add_num(o, "energy_balance_rel", m->energy_balance_rel) &&
-         add_num(o, "engine_rebound_m", m->engine_rebound_m) &&
+         add_num(o, "engine_rebound_m", m->engine_rebound_m) && add_num(o, "olc_g", m->olc_g) &&
          cJSON_AddStringToObject(o, "crash_mode", m->crash_mode == 2 ? "CM2" : "CM1");
     return done(o, ok);
 }

@@ -19,6 +19,7 @@ void lms_metrics_begin(aems_lms_metrics *mt, const lms_model *m)
     }
     mt->t_v1_zero_s = NAN;
     mt->engine_rebound_m = NAN;
+    mt->olc_g = NAN; /* the pipeline's and the sweep's (aems/pulse.h) */
     mt->ke0_J = m->tun.ke0_J;
 }
 

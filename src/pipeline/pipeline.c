@@ -34,6 +34,7 @@ void aems_pipeline_result_init(aems_pipeline_result *r)
     memset(r, 0, sizeof *r);
     aems_sweep_result_init(&r->sweep);
     aems_lms_result_init(&r->lms);
+    r->olc.olc_g = r->olc.t1_s = r->olc.t2_s = r->olc.v_t2_m_per_s = NAN;
 }
 
 void aems_pipeline_result_free(aems_pipeline_result *r)
@@ -347,6 +348,11 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         r->decel_cfc_peak_g = peak;
         r->decel_clip3ms_g = aems_clip_level(r->decel_cfc_g, r->n_decel_cfc, r->decel_dt_s, 3e-3);
     }
+    /* the occupant load criterion of the pulse (Euro NCAP TB 027, CFC 180) */
+    rc = aems_pipeline_olc_of(&r->lms, run->lms.v0_m_per_s, AEMS_OLC_CFC_DEFAULT, &r->olc, err);
+    if (rc != AEMS_OK)
+        return rc;
+    r->lms.metrics.olc_g = r->olc.olc_g;
     {
         const aems_lms_metrics *m = &r->lms.metrics;
         stage_set(r, AEMS_STAGE_SIMULATE, AEMS_STAGE_DONE,

@@ -6,7 +6,10 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+
+#include "pipeline_internal.h"
 
 int aems_pipeline_load(const char *path, aems_design *d, aems_design_diags *diags,
                        aems_error *err)
@@ -31,7 +34,90 @@ int aems_pipeline_lms(const aems_lms_case *c, const aems_lms_options *o, aems_lm
         return aems_error_set(err, AEMS_EINVAL,
                               "rtol %g / dt %g: need 0 < rtol < 1 and dt > 0 s", o->rtol,
                               o->output_dt_s);
-    return aems_lms_simulate(c, o, r, err);
+    /* the uniform a1 the OLC needs (10 kHz), when the caller did not ask for it */
+    aems_lms_options lo = *o;
+    if (!(lo.a1_dt_s > 0.0))
+        lo.a1_dt_s = 1e-4;
+    rc = aems_lms_simulate(c, &lo, r, err);
+    if (rc != AEMS_OK)
+        return rc;
+    aems_olc_result olc;
+    rc = aems_pipeline_olc_of(r, c->v0_m_per_s, AEMS_OLC_CFC_DEFAULT, &olc, err);
+    r->metrics.olc_g = olc.olc_g;
+    return rc;
+}
+
+double *aems_pipeline_decel_g(const aems_lms_result *lms)
+{
+    double *g = lms->n_a1 ? malloc(lms->n_a1 * sizeof *g) : NULL;
+    for (size_t k = 0; g && k < lms->n_a1; k++) {
+        double a = lms->a1_m_per_s2[k];
+        g[k] = isfinite(a) ? -a / AEMS_G_M_PER_S2 : 0.0;
+    }
+    return g;
+}
+
+/* One writer of the pulse into a memory buffer. */
+static int pulse_text(const aems_pulse *p, const aems_pulse_write_options *o, char **out,
+                      size_t *len, aems_error *err)
+{
+    FILE *fp = open_memstream(out, len);
+    if (!fp)
+        return aems_error_set(err, AEMS_ENOMEM, "pulse: out of memory");
+    int rc = o ? aems_pulse_write_lsdyna(p, o, fp, err) : aems_pulse_write_csv(p, fp, err);
+    if (fclose(fp) != 0 && rc == AEMS_OK)
+        rc = aems_error_set(err, AEMS_ENOMEM, "pulse: out of memory");
+    if (rc != AEMS_OK) {
+        free(*out);
+        *out = NULL;
+    }
+    return rc;
+}
+
+int aems_pipeline_pulse_files(const aems_pipeline_result *r, char **k, size_t *k_len,
+                              char **csv, size_t *csv_len, aems_error *err)
+{
+    *k = *csv = NULL;
+    double *g = aems_pipeline_decel_g(&r->lms);
+    if (!g)
+        return aems_error_set(err, AEMS_ENOMEM, "pulse: out of memory");
+    aems_olc_result olc;
+    aems_pulse p;
+    aems_pulse_init(&p);
+    int rc = aems_pipeline_pulse(g, r->lms.n_a1, r->lms.a1_dt_s, r->design.lms.v0_m_per_s, 0.0,
+                                 1e-4, &olc, &p, err);
+    free(g);
+    const char *u = r->design.export_.units;
+    aems_pulse_write_options o = {AEMS_PULSE_VELOCITY,
+                                  !strcmp(u, "si") || !strcmp(u, "mm-s-tonne") ? u : "mm-ms-kg",
+                                  1, 9001, r->design.title};
+    if (rc == AEMS_OK)
+        rc = pulse_text(&p, &o, k, k_len, err);
+    if (rc == AEMS_OK)
+        rc = pulse_text(&p, NULL, csv, csv_len, err);
+    aems_pulse_free(&p);
+    if (rc != AEMS_OK) {
+        free(*k);
+        *k = NULL;
+    }
+    return rc;
+}
+
+int aems_pipeline_olc_of(const aems_lms_result *lms, double v0_m_per_s, double cfc_hz,
+                         aems_olc_result *out, aems_error *err)
+{
+    size_t n = lms->n_a1;
+    memset(out, 0, sizeof *out);
+    out->olc_g = out->t1_s = out->t2_s = out->v_t2_m_per_s = NAN;
+    out->cfc_hz = cfc_hz;
+    if (n < 2)
+        return AEMS_OK;
+    double *g = aems_pipeline_decel_g(lms);
+    if (!g)
+        return aems_error_set(err, AEMS_ENOMEM, "OLC: out of memory for %zu samples", n);
+    int rc = aems_olc_compute(g, n, lms->a1_dt_s, v0_m_per_s, cfc_hz, out, err);
+    free(g);
+    return rc;
 }
 
 int aems_pipeline_sweep(const aems_sweep_config *cfg, aems_sweep_result *res, aems_error *err)

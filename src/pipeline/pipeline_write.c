@@ -90,6 +90,16 @@ int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
         out[n_out].len = strlen(out[n_out].data);
         n_out++;
     }
+    if (r->stage[AEMS_STAGE_SIMULATE].state == AEMS_STAGE_DONE && r->lms.n_a1 >= 2) {
+        /* the sled pulse (docs/pulse.md): the same files as `aems pulse -o pulse.k --csv` */
+        out[n_out].name = "pulse.k";
+        out[n_out + 1].name = "pulse.csv";
+        if ((rc = aems_pipeline_pulse_files(r, &out[n_out].data, &out[n_out].len,
+                                            &out[n_out + 1].data, &out[n_out + 1].len, err)) !=
+            AEMS_OK)
+            goto fail;
+        n_out += 2;
+    }
     out[n_out].name = "report.html";
     if ((rc = aems_report_html(r, &out[n_out].data, &out[n_out].len, err)) != AEMS_OK)
         goto fail;

@@ -205,6 +205,15 @@ static void metrics(const aems_pipeline_result *r, rpt_table *t)
     qty(t, lab, "%.4f", r->decel_cfc_peak_g, "g");
     snprintf(lab, sizeof lab, "3 ms clip (CFC %g)", r->design.sweep.criteria.cfc_hz);
     qty(t, lab, "%.4f", r->decel_clip3ms_g, "g");
+    snprintf(lab, sizeof lab, "occupant load criterion OLC (TB 027, CFC %g)", r->olc.cfc_hz);
+    if (r->olc.found) {
+        qty(t, lab, "%.3f", r->olc.olc_g, "g");
+        char b[80];
+        snprintf(b, sizeof b, "%.2f / %.2f", r->olc.t1_s * 1e3, r->olc.t2_s * 1e3);
+        row(t, 0, "OLC free flight ends t1 / restraint ends t2", b, "ms");
+    } else {
+        row(t, 0, lab, "not reached (< 300 mm occupant travel within t_end)", "—");
+    }
     qty(t, "time of the peak", "%.4f", m->t_peak_decel_s * 1e3, "ms");
     qty(t, "largest payload displacement x1", "%.5f", m->x1_max_m, "m");
     qty(t, "largest crush of k1 δ1", "%.5f", m->d_max_m[0], "m");

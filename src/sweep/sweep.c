@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "aems/filter.h"
+#include "aems/pulse.h"
 #include "sweep_pool.h"
 
 void aems_sweep_config_default(aems_sweep_config *c)
@@ -22,6 +23,7 @@ void aems_sweep_config_default(aems_sweep_config *c)
     c->cfc_class = 60.0;
     c->cfc_dt_s = 1e-4;
     c->clip_duration_s = 3e-3;
+    c->olc_cfc_class = AEMS_OLC_CFC_DEFAULT;
     c->threads = 0;
     aems_crush_design_options_default(&c->crush); /* used only with crush_columns set */
 }
@@ -140,6 +142,14 @@ static int filtered_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, a
         double a = t->lms.a1_m_per_s2[k];
         t->decel[k] = isfinite(a) ? -a / AEMS_G_M_PER_S2 : 0.0;
     }
+    /* the OLC on its own filter class (rule 6), before the CFC 60 pass below */
+    aems_olc_result olc;
+    aems_error e;
+    int rc = aems_olc_compute(t->decel, n, x->cfg->cfc_dt_s, p->v0_m_per_s,
+                              x->cfg->olc_cfc_class, &olc, &e);
+    if (rc == AEMS_ENOMEM)
+        return aems_error_set(err, rc, "%s", e.message);
+    p->metrics.olc_g = rc == AEMS_OK ? olc.olc_g : NAN;
     aems_cfc_pass(&x->cfc, t->decel, t->decel, n, 0);
     aems_cfc_pass(&x->cfc, t->decel, t->decel, n, 1);
     double peak = -INFINITY;
@@ -271,6 +281,11 @@ static int check_config(const aems_sweep_config *cfg, aems_error *err)
         return aems_error_set(err, AEMS_EINVAL,
                               "sweep: clip duration %g s: must lie in [0, t_end = %g s]",
                               cfg->clip_duration_s, c.t_end_s);
+    if (!(cfg->olc_cfc_class == 0.0 || cfg->olc_cfc_class == 60.0 ||
+          cfg->olc_cfc_class == 180.0))
+        return aems_error_set(err, AEMS_EINVAL,
+                              "sweep: OLC filter class %g: must be 180 (TB 027), 60 or 0 "
+                              "(unfiltered)", cfg->olc_cfc_class);
     if (cfg->cfc_dt_s > 1e-4 * (1.0 + 1e-12))
         return aems_error_set(err, AEMS_EINVAL,
                               "sweep: CFC sampling interval %g s: J211 needs at least 10 kHz "

@@ -12,7 +12,7 @@
  * 1/2 m V0^2; no suffix = dimensionless or a code). Keep in step with write_row. */
 static const char CSV_HEADER[] =
     "index,r,gamma,rho,v0_m_per_s,status,crash_mode,crash_mode_r_plus_dr,failed_rule,"
-    "fail_mask,peak_decel_g,t_peak_decel_s,cfc60_peak_g,clip3ms_g,x1_max_m,d1_max_m,d2_max_m,"
+    "fail_mask,peak_decel_g,t_peak_decel_s,cfc60_peak_g,clip3ms_g,olc_g,x1_max_m,d1_max_m,d2_max_m,"
     "k1_crush_frac,t_yield1_s,t_yield2_s,t_full1_s,t_full2_s,t_v1_zero_s,ke0_J,ke_end_J,"
     "ke_end_rel,work1_J,work2_J,stored1_J,stored2_J,absorbed1_J,absorbed2_J,impact_loss_J,"
     "impact_loss_rel,impact_dv1_m_per_s,n_impacts,energy_balance_rel,engine_rebound_m,fp1_N,"
@@ -38,7 +38,7 @@ static void write_row(FILE *fp, size_t i, const aems_sweep_point *p)
     fprintf(fp, ",%d,%d,%d,%d,%u", p->status, m->crash_mode, p->crash_mode_dr, p->failed_rule,
             p->fail_mask);
     if (p->status != AEMS_OK) { /* a failed run has no metrics: empty fields */
-        for (int k = 0; k < 33; k++)
+        for (int k = 0; k < 34; k++)
             fputc(',', fp);
         fputc('\n', fp);
         return;
@@ -47,6 +47,7 @@ static void write_row(FILE *fp, size_t i, const aems_sweep_point *p)
     num(fp, m->t_peak_decel_s);
     num(fp, p->cfc_peak_g);
     num(fp, p->clip3ms_g);
+    num(fp, m->olc_g);
     num(fp, m->x1_max_m);
     num(fp, m->d_max_m[0]);
     num(fp, m->d_max_m[1]);
@@ -130,6 +131,7 @@ static cJSON *point_json(const aems_sweep_result *res, long i)
              add_num(o, "v0_m_per_s", p->v0_m_per_s) &&
              add_num(o, "peak_decel_g", m->peak_decel_g) &&
              add_num(o, "cfc60_peak_g", p->cfc_peak_g) && add_num(o, "clip3ms_g", p->clip3ms_g) &&
+             add_num(o, "olc_g", m->olc_g) &&
              add_num(o, "crash_mode", m->crash_mode) &&
              add_num(o, "x1_max_m", m->x1_max_m) && add_num(o, "d1_max_m", m->d_max_m[0]) &&
              add_num(o, "d2_max_m", m->d_max_m[1]) &&
@@ -191,7 +193,8 @@ cJSON *aems_sweep_summary_json(const aems_sweep_result *res, const aems_sweep_ru
              add_num(r, "k1_crush_max_frac", rules->k1_crush_max_frac) &&
              add_num(r, "impact_loss_max_rel", rules->impact_loss_max_rel) &&
              add_num(r, "ke_end_max_rel", rules->ke_end_max_rel) &&
-             add_num(r, "cfc_peak_max_g", rules->cfc_peak_max_g);
+             add_num(r, "cfc_peak_max_g", rules->cfc_peak_max_g) &&
+             add_num(r, "olc_max_g", rules->olc_max_g);
     }
     if (!ok) {
         cJSON_Delete(root);

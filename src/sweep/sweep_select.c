@@ -15,6 +15,13 @@ void aems_sweep_rules_default(aems_sweep_rules *r)
     r->impact_loss_max_rel = 0.05;
     r->ke_end_max_rel = 0.01;
     r->cfc_peak_max_g = 30.0;
+    r->olc_max_g = 0.0; /* rule 6 off */
+}
+
+/* rule 6 is on for a finite threshold > 0 */
+static int olc_rule_on(const aems_sweep_rules *r)
+{
+    return r->olc_max_g > 0.0 && isfinite(r->olc_max_g);
 }
 
 void aems_sweep_rule_describe(const aems_sweep_rules *r, int k, char *buf, size_t len)
@@ -42,6 +49,12 @@ void aems_sweep_rule_describe(const aems_sweep_rules *r, int k, char *buf, size_
     case 5:
         snprintf(buf, len, "rule 5: CFC 60 peak payload deceleration <= %g g",
                  r->cfc_peak_max_g);
+        break;
+    case 6:
+        if (olc_rule_on(r))
+            snprintf(buf, len, "rule 6: occupant load criterion (OLC) <= %g g", r->olc_max_g);
+        else
+            snprintf(buf, len, "rule 6: off (no OLC limit)");
         break;
     default:
         snprintf(buf, len, "rule %d: unknown", k);
@@ -115,6 +128,8 @@ static unsigned fail_mask(const aems_sweep_rules *rules, const aems_sweep_point 
         m |= 1u << 3;
     if (!(p->cfc_peak_g <= rules->cfc_peak_max_g))
         m |= 1u << 4;
+    if (olc_rule_on(rules) && !(p->metrics.olc_g <= rules->olc_max_g))
+        m |= 1u << 5; /* also an OLC not reached within t_end (NAN) */
     return m;
 }
 
@@ -151,6 +166,9 @@ int aems_sweep_rules_check(const aems_sweep_rules *r, aems_error *err)
         if (isnan(v[k]) || v[k] < 0.0)
             return aems_error_set(err, AEMS_EINVAL, "%s = %g: must be >= 0 (inf: rule off)",
                                   names[k], v[k]);
+    if (isnan(r->olc_max_g) || r->olc_max_g < 0.0)
+        return aems_error_set(err, AEMS_EINVAL, "rule 6: OLC (g) = %g: must be >= 0 (0 or "
+                              "inf: rule off)", r->olc_max_g);
     return AEMS_OK;
 }
 
@@ -182,10 +200,10 @@ static void write_reason(aems_sweep_result *res, const aems_sweep_rules *rules)
         aems_sweep_rule_describe(rules, worst + 1, d, sizeof d);
         snprintf(res->reason, sizeof res->reason,
                  "no feasible point among %zu: %s removed the most (%zu points); failing "
-                 "rule 1..5: %zu, %zu, %zu, %zu, %zu; failed runs: %zu",
+                 "rule 1..6: %zu, %zu, %zu, %zu, %zu, %zu; failed runs: %zu",
                  res->n_points, d, res->rule_fail_count[worst], res->rule_fail_count[0],
                  res->rule_fail_count[1], res->rule_fail_count[2], res->rule_fail_count[3],
-                 res->rule_fail_count[4], res->n_run_failed);
+                 res->rule_fail_count[4], res->rule_fail_count[5], res->n_run_failed);
         return;
     }
     const aems_sweep_point *c = &res->points[res->chosen];
