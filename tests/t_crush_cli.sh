@@ -64,7 +64,7 @@ grep -q "Pm static 37.9703 kN" "$tmp/sum.txt" || fail "summary: $(cat "$tmp/sum.
 grep -q "extrapolated" "$tmp/sum.txt" || fail "summary does not say extrapolated"
 "$AEMS" crush --help >"$tmp/help.txt" || fail "--help exit $?"
 for o in --b --h --t --su --sy --l --e --v --rate --mode --flow --json --help; do
-  grep -q -- "  $o" "$tmp/help.txt" || fail "--help lacks $o"
+  grep -qE -- "(  |, )$o( |\$)" "$tmp/help.txt" || fail "--help lacks $o"
 done
 
 # 5. Bad input: exit 2, the option named on stderr, nothing on stdout.
@@ -91,7 +91,7 @@ bad "--rate: '6844' is not D,Q" $ok --rate 6844
 bad "--rate D: 0 must be a finite number > 0" $ok --rate 0,3.91
 bad "--su is required" --b 0.09 --h 0.15 --t 1e-3
 bad "unknown option '--width'" $ok --width 3
-bad "--v needs a value" $ok --v
+bad "--v: missing value" $ok --v
 bad "unexpected argument 'extra'" $ok extra
 # 6. aems design: the crush table and JSON of the paper tuning (spec §1 region sums), and the
 # crush tuning (energy identity, iterations, springs = the tubes' envelopes).

@@ -131,7 +131,7 @@ void cli_usage(const cli_command *cmd, FILE *out)
     fprintf(out, "usage: aems %s %s\n", cmd->name, cmd->synopsis);
     if (cmd->intro)
         fputs(cmd->intro, out);
-    int width = 0;
+    int width = 12; /* "  -h, --help" */
     for (const cli_option *o = cmd->options; o->name || o->help; o++) {
         if (!o->name)
             continue;

@@ -1,7 +1,7 @@
 /* cmd_crush.c — `aems crush`: the mean crushing force of one thin-walled rectangular tube
  * (issue 13 item 2; aems/crush.h, docs/crush-model.md). SI units on the command line (m, Pa,
- * m/s, s⁻¹). Options come from one static table, read by getopt_long and by --help. */
-#include <getopt.h>
+ * m/s, s⁻¹). Options come from one static cli_option table, read by cli_parse and printed
+ * by cli_usage as --help. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,50 +13,37 @@
 
 enum {
     OPT_B = 1, OPT_H, OPT_T, OPT_L, OPT_SU, OPT_SY, OPT_E, OPT_V, OPT_RATE, OPT_MODE, OPT_FLOW,
-    OPT_JSON, OPT_HELP
+    OPT_JSON
 };
 
-static const struct crush_option {
-    const char *name;
-    int has_arg;
-    int id;
-    const char *metavar;
-    const char *help;
-} crush_options[] = {
-    {"b", required_argument, OPT_B, "B", "outer width b (m; required; a square tube: --b C --h C)"},
-    {"h", required_argument, OPT_H, "H", "outer height h (m; required)"},
-    {"t", required_argument, OPT_T, "T", "wall thickness t (m; required; t < min(b, h)/2)"},
-    {"su", required_argument, OPT_SU, "SU", "ultimate tensile stress (Pa; required)"},
-    {"sy", required_argument, OPT_SY, "SY", "yield stress (Pa; needed by --flow mean|yield)"},
-    {"l", required_argument, OPT_L, "L", "member length (m; gives the usable stroke and folds)"},
-    {"e", required_argument, OPT_E, "E", "elastic modulus (Pa; checked, not used by the laws)"},
-    {"v", required_argument, OPT_V, "V", "closing speed (m/s; default 0: quasi-static)"},
-    {"rate", required_argument, OPT_RATE, "D,Q",
+/* The option table: cli_parse reads argv from it and cli_usage prints --help from it. */
+static const cli_option options[] = {
+    {"b", OPT_B, 0, "B", "outer width b (m; required; a square tube: --b C --h C)"},
+    {"h", OPT_H, 0, "H", "outer height h (m; required)"},
+    {"t", OPT_T, 0, "T", "wall thickness t (m; required; t < min(b, h)/2)"},
+    {"su", OPT_SU, 0, "SU", "ultimate tensile stress (Pa; required)"},
+    {"sy", OPT_SY, 0, "SY", "yield stress (Pa; needed by --flow mean|yield)"},
+    {"l", OPT_L, 0, "L", "member length (m; gives the usable stroke and folds)"},
+    {"e", OPT_E, 0, "E", "elastic modulus (Pa; checked, not used by the laws)"},
+    {"v", OPT_V, 0, "V", "closing speed (m/s; default 0: quasi-static)"},
+    {"rate", OPT_RATE, 0, "D,Q",
      "Cowper-Symonds D (1/s) and q (default 6844,3.91: A&J's fit to the ultimate stress)"},
-    {"mode", required_argument, OPT_MODE, "M",
-     "auto (default: extensional below C/t 10.80, symmetric above), symmetric, mixed or "
+    {"mode", OPT_MODE, 0, "M",
+     "auto (default: extensional below C/t 10.80, symmetric above), symmetric, mixed or\n"
      "extensional"},
-    {"flow", required_argument, OPT_FLOW, "F",
+    {"flow", OPT_FLOW, 0, "F",
      "flow stress: ultimate (default, A&J's choice), mean (of sy and su) or yield"},
-    {"json", no_argument, OPT_JSON, NULL, "print one JSON object instead of the summary"},
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
+    {"json", OPT_JSON, 0, NULL, "print one JSON object instead of the summary"},
+    {0},
 };
-#define N_CRUSH_OPTIONS (sizeof crush_options / sizeof crush_options[0])
 
-static void usage(FILE *out)
-{
-    fprintf(out, "usage: aems crush --b B --h H --t T --su SU [OPTIONS]\n"
-                 "Mean crushing force of a thin-walled rectangular steel tube folding "
-                 "progressively\n(Abramowicz & Jones 1984/1986, Wierzbicki & Abramowicz "
-                 "1983; docs/crush-model.md).\n");
-    for (size_t i = 0; i < N_CRUSH_OPTIONS; i++) {
-        const struct crush_option *o = &crush_options[i];
-        char lhs[32];
-        snprintf(lhs, sizeof lhs, "--%s%s%s", o->name, o->metavar ? " " : "",
-                 o->metavar ? o->metavar : "");
-        fprintf(out, "  %-12s %s\n", lhs, o->help);
-    }
-}
+static const cli_command command = {
+    "crush", "--b B --h H --t T --su SU [OPTIONS]",
+    "Mean crushing force of a thin-walled rectangular steel tube folding progressively\n"
+    "(Abramowicz & Jones 1984/1986, Wierzbicki & Abramowicz 1983; docs/crush-model.md).\n",
+    options,
+    "exit status: 0 ok, 2 unusable input, 3 internal error\n",
+};
 
 /* "D,Q": two finite numbers */
 static int parse_rate(const char *val, double *d, double *q)
@@ -80,6 +67,7 @@ static int parse_rate(const char *val, double *d, double *q)
                : 0;
 }
 
+/* The JSON object of `aems crush --json`: the inputs echoed, then every result with units. */
 static cJSON *result_json(const aems_crush_member *m, const aems_crush_options *opt,
                           const aems_crush_result *r)
 {
@@ -119,6 +107,7 @@ static cJSON *result_json(const aems_crush_member *m, const aems_crush_options *
     return o;
 }
 
+/* The readable summary of `aems crush`, in mm, MPa and kN. */
 static void print_summary(const aems_crush_member *m, const aems_crush_result *r)
 {
     printf("tube %g x %g x %g mm, C %.2f mm, C/t %.2f%s\n", m->b_m * 1e3, m->h_m * 1e3,
@@ -138,31 +127,23 @@ static void print_summary(const aems_crush_member *m, const aems_crush_result *r
                r->usable_stroke_m * 1e3, r->folds);
 }
 
+/* `aems crush`: parse the options (SI values), compute the tube's mean crushing force through
+ * the pipeline's step and print it (summary or JSON). */
 int aems_cli_crush(int argc, char **argv)
 {
-    struct option longopts[N_CRUSH_OPTIONS + 1];
-    for (size_t i = 0; i < N_CRUSH_OPTIONS; i++)
-        longopts[i] = (struct option){crush_options[i].name, crush_options[i].has_arg, NULL,
-                                      crush_options[i].id};
-    longopts[N_CRUSH_OPTIONS] = (struct option){NULL, 0, NULL, 0};
-
     aems_crush_member m;
     aems_crush_member_init(&m);
     aems_crush_options opt = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
     double v = 0.0;
     int json = 0, have_b = 0, have_h = 0, have_t = 0, have_su = 0;
-    optind = 0; /* glibc: full re-initialisation */
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
-        const char *name = NULL;
+    cli_args a;
+    int early = cli_begin(&command, argc, argv, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *val = a.opt[i].value;
         double *dst = NULL;
-        for (size_t i = 0; i < N_CRUSH_OPTIONS; i++)
-            if (crush_options[i].id == c)
-                name = crush_options[i].name;
-        char optname[32];
-        snprintf(optname, sizeof optname, "--%s", name ? name : "?");
-        switch (c) {
+        switch (a.opt[i].key) {
         case OPT_B: dst = &m.b_m; have_b = 1; break;
         case OPT_H: dst = &m.h_m; have_h = 1; break;
         case OPT_T: dst = &m.t_m; have_t = 1; break;
@@ -172,39 +153,30 @@ int aems_cli_crush(int argc, char **argv)
         case OPT_E: dst = &m.e_Pa; break;
         case OPT_V: dst = &v; break;
         case OPT_RATE:
-            if (parse_rate(optarg, &m.rate_d_per_s, &m.rate_q) != 0)
+            if (parse_rate(val, &m.rate_d_per_s, &m.rate_q) != 0)
                 return AEMS_EXIT_INPUT;
             continue;
         case OPT_MODE:
-            if (aems_crush_mode_parse(optarg, &opt.mode) != AEMS_OK) {
+            if (aems_crush_mode_parse(val, &opt.mode) != AEMS_OK) {
                 fprintf(stderr, "aems crush: --mode: '%s' is not auto, symmetric, mixed or "
-                        "extensional\n", optarg);
+                        "extensional\n", val);
                 return AEMS_EXIT_INPUT;
             }
             continue;
         case OPT_FLOW:
-            if (aems_flow_stress_parse(optarg, &opt.flow) != AEMS_OK) {
-                fprintf(stderr, "aems crush: --flow: '%s' is not ultimate, mean or yield\n",
-                        optarg);
+            if (aems_flow_stress_parse(val, &opt.flow) != AEMS_OK) {
+                fprintf(stderr, "aems crush: --flow: '%s' is not ultimate, mean or yield\n", val);
                 return AEMS_EXIT_INPUT;
             }
             continue;
         case OPT_JSON: json = 1; continue;
-        case OPT_HELP: usage(stdout); return AEMS_EXIT_OK;
-        default:
-            if (optopt && optopt != '?')
-                fprintf(stderr, "aems crush: %s needs a value\n",
-                        argv[optind - 1] ? argv[optind - 1] : "option");
-            else
-                fprintf(stderr, "aems crush: unknown option '%s'\n", argv[optind - 1]);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
+        default: continue;
         }
-        if (cli_parse_double(optname, optarg, dst) != 0)
+        if (cli_parse_double(a.opt[i].name, val, dst) != 0)
             return AEMS_EXIT_INPUT;
     }
-    if (optind < argc) {
-        fprintf(stderr, "aems crush: unexpected argument '%s'\n", argv[optind]);
+    if (a.n_pos > 0) {
+        fprintf(stderr, "aems crush: unexpected argument '%s'\n", a.pos[0]);
         return AEMS_EXIT_INPUT;
     }
     const char *missing = !have_b ? "--b" : !have_h ? "--h" : !have_t ? "--t" : !have_su ? "--su"

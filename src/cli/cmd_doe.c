@@ -6,8 +6,10 @@
  *   aems doe run DIR [--jobs N]     run the tasks still to run, without Slurm
  *   aems doe task DIR ID            one point's task (what each Slurm array task runs)
  *   aems doe resubmit DIR           sbatch the failed or missing points again
- *   aems doe collect DIR            one table of every point, and doe_report.html */
-#include <getopt.h>
+ *   aems doe collect DIR            one table of every point, and doe_report.html
+ *
+ * Each subcommand has one static cli_option table (cli_parse reads argv from it, cli_usage
+ * prints --help from it). */
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,106 +20,97 @@
 #include "aems/doe.h"
 #include "cli.h"
 
-/* One option of a doe subcommand: getopt_long's entry and its help line. */
-typedef struct doe_option {
-    const char *name;
-    int has_arg;
-    int key;
-    const char *arg;
-    const char *help;
-} doe_option;
+enum { OPT_OUT = 'o', OPT_JOBS = 'j', OPT_CCX = 1000, OPT_THREADS, OPT_PAR, OPT_QUIET,
+       OPT_DRY, OPT_ORAD };
 
-enum { OPT_OUT = 'o', OPT_JOBS = 'j', OPT_HELP = 'h', OPT_CCX = 1000, OPT_THREADS, OPT_PAR,
-       OPT_QUIET, OPT_DRY, OPT_ORAD };
+/* The option table of each subcommand: cli_parse reads argv from it and cli_usage prints
+ * --help from it. */
+static const cli_option gen_opts[] = {
+    {"output", OPT_OUT, 'o', "DIR", "study folder (created; required)"},
+    {"max-parallel", OPT_PAR, 0, "M", "at most M tasks at once (%M of --array)"},
+    {"quiet", OPT_QUIET, 0, NULL, "no progress lines"},
+    {0}};
+static const cli_option run_opts[] = {
+    {"jobs", OPT_JOBS, 'j', "N", "tasks at once (default 1)"},
+    {"ccx", OPT_CCX, 0, "PATH", "CalculiX executable (default: ccx on PATH)"},
+    {"openradioss", OPT_ORAD, 0, "DIR", "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
+    {0}};
+static const cli_option task_opts[] = {
+    {"threads", OPT_THREADS, 0, "N", "solver threads (--cpus-per-task)"},
+    {"ccx", OPT_CCX, 0, "PATH", "CalculiX executable (default: ccx on PATH)"},
+    {"openradioss", OPT_ORAD, 0, "DIR", "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
+    {0}};
+static const cli_option resubmit_opts[] = {
+    {"dry-run", OPT_DRY, 0, NULL, "print the sbatch command, do not run it"},
+    {0}};
+static const cli_option collect_opts[] = {{0}};
 
-static const doe_option gen_opts[] = {
-    {"output", required_argument, OPT_OUT, "DIR", "study folder (created; required)"},
-    {"max-parallel", required_argument, OPT_PAR, "M", "at most M tasks at once (%M of --array)"},
-    {"quiet", no_argument, OPT_QUIET, NULL, "no progress lines"},
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
-    {NULL, 0, 0, NULL, NULL}};
-static const doe_option run_opts[] = {
-    {"jobs", required_argument, OPT_JOBS, "N", "tasks at once (default 1)"},
-    {"ccx", required_argument, OPT_CCX, "PATH", "CalculiX executable (default: ccx on PATH)"},
-    {"openradioss", required_argument, OPT_ORAD, "DIR",
-     "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
-    {NULL, 0, 0, NULL, NULL}};
-static const doe_option task_opts[] = {
-    {"threads", required_argument, OPT_THREADS, "N", "solver threads (--cpus-per-task)"},
-    {"ccx", required_argument, OPT_CCX, "PATH", "CalculiX executable (default: ccx on PATH)"},
-    {"openradioss", required_argument, OPT_ORAD, "DIR",
-     "OpenRadioss install (else AEMS_OPENRADIOSS, else PATH)"},
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
-    {NULL, 0, 0, NULL, NULL}};
-static const doe_option resubmit_opts[] = {
-    {"dry-run", no_argument, OPT_DRY, NULL, "print the sbatch command, do not run it"},
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
-    {NULL, 0, 0, NULL, NULL}};
-static const doe_option collect_opts[] = {
-    {"help", no_argument, OPT_HELP, NULL, "this help"},
-    {NULL, 0, 0, NULL, NULL}};
+enum { DOE_GENERATE, DOE_RUN, DOE_TASK, DOE_RESUBMIT, DOE_COLLECT, N_DOE_COMMANDS };
 
-static const struct {
-    const char *name, *synopsis, *what;
-    const doe_option *opts;
-} doe_commands[] = {
-    {NULL, "aems doe DESIGN.xml -o DIR [OPTIONS]",
+static const cli_command doe_commands[N_DOE_COMMANDS] = {
+    {"doe", "DESIGN.xml -o DIR [OPTIONS]",
      "generate a study from the design file's <doe>: one folder per point (its design file\n"
-     "and everything `aems run` writes), doe.csv, doe.json, submit.sbatch",
-     gen_opts},
-    {"run", "aems doe run DIR [OPTIONS]",
-     "run the tasks of the points that have not ended ok, on this machine", run_opts},
-    {"task", "aems doe task DIR ID [OPTIONS]",
-     "run point ID's task and write its status.json (the body of each Slurm array task)",
-     task_opts},
-    {"resubmit", "aems doe resubmit DIR [OPTIONS]",
-     "submit the failed or missing points again: sbatch --array=IDS DIR/submit.sbatch",
-     resubmit_opts},
-    {"collect", "aems doe collect DIR",
+     "and everything `aems run` writes), doe.csv, doe.json, submit.sbatch\n",
+     gen_opts, NULL},
+    {"doe run", "DIR [OPTIONS]",
+     "run the tasks of the points that have not ended ok, on this machine\n", run_opts, NULL},
+    {"doe task", "DIR ID [OPTIONS]",
+     "run point ID's task and write its status.json (the body of each Slurm array task)\n",
+     task_opts, NULL},
+    {"doe resubmit", "DIR [OPTIONS]",
+     "submit the failed or missing points again: sbatch --array=IDS DIR/submit.sbatch\n",
+     resubmit_opts, NULL},
+    {"doe collect", "DIR",
      "one table of every point (factors, LMS predictions, FE results, status): prints it and\n"
-     "writes collect.csv, collect.json and doe_report.html", collect_opts},
+     "writes collect.csv, collect.json and doe_report.html\n", collect_opts, NULL},
 };
-#define N_DOE_COMMANDS (sizeof doe_commands / sizeof doe_commands[0])
 
-/* The help of one subcommand, made from its option table. */
-static void usage_one(FILE *out, size_t c)
-{
-    fprintf(out, "usage: %s\n%s\n", doe_commands[c].synopsis, doe_commands[c].what);
-    for (const doe_option *o = doe_commands[c].opts; o->name; o++) {
-        char left[48];
-        snprintf(left, sizeof left, "--%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
-        fprintf(out, "  %-22s %s\n", left, o->help);
-    }
-}
-
+/* The help of `aems doe`: every subcommand's, each made from its option table. */
 static void usage(FILE *out)
 {
     for (size_t c = 0; c < N_DOE_COMMANDS; c++) {
-        usage_one(out, c);
+        cli_usage(&doe_commands[c], out);
         fputc('\n', out);
     }
     fprintf(out, "exit status: 0 ok, 1 a task or point failed, 2 unusable input, "
                  "3 internal error or no solver\n");
 }
 
-/* getopt_long over a table; returns the option key, -1 at the end, '?' on an error. */
-static int next_option(int argc, char **argv, const doe_option *table)
+/* Parse a subcommand's argv (argv[0] the subcommand) against its table and check that it has
+ * n_pos positional arguments. Returns -1 to go on, or the exit status to return: 0 after
+ * --help (the whole `aems doe` help for the generator), 2 after a message and the usage. */
+static int doe_begin(size_t c, int argc, char **argv, int n_pos, cli_args *a)
 {
-    struct option lo[16];
-    char shortopts[40] = "";
-    size_t n = 0, s = 0;
-    for (const doe_option *o = table; o->name && n < 15; o++, n++) {
-        lo[n] = (struct option){o->name, o->has_arg, NULL, o->key};
-        if (o->key < 256 && s + 3 < sizeof shortopts) {
-            shortopts[s++] = (char)o->key;
-            if (o->has_arg == required_argument)
-                shortopts[s++] = ':';
-        }
+    const cli_command *cmd = &doe_commands[c];
+    if (cli_parse(cmd, argc, argv, a) != 0)
+        return AEMS_EXIT_INPUT;
+    if (a->help) {
+        if (c == DOE_GENERATE)
+            usage(stdout);
+        else
+            cli_usage(cmd, stdout);
+        return AEMS_EXIT_OK;
     }
-    shortopts[s] = 0;
-    lo[n] = (struct option){NULL, 0, NULL, 0};
-    return getopt_long(argc, argv, shortopts, lo, NULL);
+    if (a->n_pos != n_pos) {
+        if (c == DOE_GENERATE)
+            fprintf(stderr, "aems doe: give one design file and -o DIR\n");
+        cli_usage(cmd, stderr);
+        return AEMS_EXIT_INPUT;
+    }
+    return -1;
+}
+
+/* The options that `aems doe run` and `aems doe task` share (the solvers); 1 when key was
+ * one of them. */
+static int task_option(int key, const char *val, aems_doe_task_options *to)
+{
+    if (key == OPT_CCX)
+        to->ccx = val;
+    else if (key == OPT_ORAD)
+        to->openradioss = val;
+    else
+        return 0;
+    return 1;
 }
 
 /* An absolute form of path (the job array runs from elsewhere). */
@@ -131,6 +124,7 @@ static int absolute(const char *path, char *out, size_t size)
     return snprintf(out, size, "%s/%s", cwd, path) < (int)size ? 0 : -1;
 }
 
+/* The exit status of a doe library status. */
 static int exit_for(int rc)
 {
     switch (rc) {
@@ -141,34 +135,32 @@ static int exit_for(int rc)
     }
 }
 
+/* `aems doe DESIGN.xml -o DIR`: load the plan and write the study (points, manifest, sbatch). */
 static int cmd_generate(int argc, char **argv)
 {
     const char *outdir = NULL;
     aems_doe_generate_options go = {0};
     long par = 0;
-    int key;
-    optind = 1;
-    while ((key = next_option(argc, argv, gen_opts)) != -1) {
-        if (key == OPT_HELP) {
-            usage(stdout);
-            return AEMS_EXIT_OK;
-        } else if (key == OPT_OUT) {
-            outdir = optarg;
-        } else if (key == OPT_PAR) {
-            if (cli_parse_long("aems doe: --max-parallel", optarg, 1, 100000, &par) != 0)
+    cli_args a;
+    int early = doe_begin(DOE_GENERATE, argc, argv, 1, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        if (a.opt[i].key == OPT_OUT) {
+            outdir = a.opt[i].value;
+        } else if (a.opt[i].key == OPT_PAR) {
+            if (cli_parse_long("aems doe: --max-parallel", a.opt[i].value, 1, 100000, &par) != 0)
                 return AEMS_EXIT_INPUT;
-        } else if (key == OPT_QUIET) {
+        } else if (a.opt[i].key == OPT_QUIET) {
             go.quiet = 1;
-        } else {
-            usage_one(stderr, 0);
-            return AEMS_EXIT_INPUT;
         }
     }
-    if (optind != argc - 1 || !outdir || !outdir[0]) {
+    if (!outdir) {
         fprintf(stderr, "aems doe: give one design file and -o DIR\n");
-        usage_one(stderr, 0);
+        cli_usage(&doe_commands[DOE_GENERATE], stderr);
         return AEMS_EXIT_INPUT;
     }
+    const char *design = a.pos[0];
     char dir[PATH_MAX], exe[PATH_MAX];
     ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     if (n <= 0 || absolute(outdir, dir, sizeof dir) != 0) {
@@ -181,7 +173,7 @@ static int cmd_generate(int argc, char **argv)
     static aems_doe_plan plan;
     aems_error err;
     aems_error_clear(&err);
-    int rc = aems_doe_plan_load(argv[optind], &plan, &err);
+    int rc = aems_doe_plan_load(design, &plan, &err);
     if (rc == AEMS_OK)
         rc = aems_doe_generate(&plan, dir, &go, &err);
     if (rc != AEMS_OK) {
@@ -199,71 +191,54 @@ static int cmd_generate(int argc, char **argv)
     return AEMS_EXIT_OK;
 }
 
+/* `aems doe run DIR`: run the points' tasks that have not ended ok, on this machine. */
 static int cmd_run(int argc, char **argv)
 {
     aems_doe_task_options to = {0};
     long jobs = 1;
-    int key;
-    optind = 1;
-    while ((key = next_option(argc, argv, run_opts)) != -1) {
-        if (key == OPT_HELP) {
-            usage_one(stdout, 1);
-            return AEMS_EXIT_OK;
-        } else if (key == OPT_JOBS) {
-            if (cli_parse_long("aems doe run: --jobs", optarg, 1, 256, &jobs) != 0)
-                return AEMS_EXIT_INPUT;
-        } else if (key == OPT_CCX) {
-            to.ccx = optarg;
-        } else if (key == OPT_ORAD) {
-            to.openradioss = optarg;
-        } else {
-            usage_one(stderr, 1);
+    cli_args a;
+    int early = doe_begin(DOE_RUN, argc, argv, 1, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        if (task_option(a.opt[i].key, a.opt[i].value, &to))
+            continue;
+        if (a.opt[i].key == OPT_JOBS &&
+            cli_parse_long("aems doe run: --jobs", a.opt[i].value, 1, 256, &jobs) != 0)
             return AEMS_EXIT_INPUT;
-        }
-    }
-    if (optind != argc - 1) {
-        usage_one(stderr, 1);
-        return AEMS_EXIT_INPUT;
     }
     aems_error err;
     aems_error_clear(&err);
-    int rc = aems_doe_run_local(argv[optind], NULL, 0, (int)jobs, &to, &err);
+    int rc = aems_doe_run_local(a.pos[0], NULL, 0, (int)jobs, &to, &err);
     if (rc != AEMS_OK)
         fprintf(stderr, "aems doe run: %s\n", cli_error_text(&err));
     return exit_for(rc);
 }
 
+/* `aems doe task DIR ID`: one point's task (what each Slurm array task runs). */
 static int cmd_task(int argc, char **argv)
 {
     aems_doe_task_options to = {0};
     long threads = 1, id;
-    int key;
-    optind = 1;
-    while ((key = next_option(argc, argv, task_opts)) != -1) {
-        if (key == OPT_HELP) {
-            usage_one(stdout, 2);
-            return AEMS_EXIT_OK;
-        } else if (key == OPT_THREADS) {
-            if (cli_parse_long("aems doe task: --threads", optarg, 1, 1024, &threads) != 0)
-                return AEMS_EXIT_INPUT;
-        } else if (key == OPT_CCX) {
-            to.ccx = optarg;
-        } else if (key == OPT_ORAD) {
-            to.openradioss = optarg;
-        } else {
-            usage_one(stderr, 2);
+    cli_args a;
+    int early = doe_begin(DOE_TASK, argc, argv, 2, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        if (task_option(a.opt[i].key, a.opt[i].value, &to))
+            continue;
+        if (a.opt[i].key == OPT_THREADS &&
+            cli_parse_long("aems doe task: --threads", a.opt[i].value, 1, 1024, &threads) != 0)
             return AEMS_EXIT_INPUT;
-        }
     }
-    if (optind != argc - 2 ||
-        cli_parse_long("aems doe task: ID", argv[optind + 1], 0, AEMS_DOE_MAX_POINTS, &id) != 0) {
-        usage_one(stderr, 2);
+    if (cli_parse_long("aems doe task: ID", a.pos[1], 0, AEMS_DOE_MAX_POINTS, &id) != 0) {
+        cli_usage(&doe_commands[DOE_TASK], stderr);
         return AEMS_EXIT_INPUT;
     }
     to.threads = (int)threads;
     aems_error err;
     aems_error_clear(&err);
-    int rc = aems_doe_task(argv[optind], id, &to, &err);
+    int rc = aems_doe_task(a.pos[0], id, &to, &err);
     if (rc != AEMS_OK)
         fprintf(stderr, "aems doe task: %s\n", cli_error_text(&err));
     else
@@ -271,26 +246,18 @@ static int cmd_task(int argc, char **argv)
     return exit_for(rc);
 }
 
+/* `aems doe resubmit DIR`: sbatch the failed or missing points again (or print the command). */
 static int cmd_resubmit(int argc, char **argv)
 {
-    int dry = 0, key;
-    optind = 1;
-    while ((key = next_option(argc, argv, resubmit_opts)) != -1) {
-        if (key == OPT_HELP) {
-            usage_one(stdout, 3);
-            return AEMS_EXIT_OK;
-        } else if (key == OPT_DRY) {
+    int dry = 0;
+    cli_args a;
+    int early = doe_begin(DOE_RESUBMIT, argc, argv, 1, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++)
+        if (a.opt[i].key == OPT_DRY)
             dry = 1;
-        } else {
-            usage_one(stderr, 3);
-            return AEMS_EXIT_INPUT;
-        }
-    }
-    if (optind != argc - 1) {
-        usage_one(stderr, 3);
-        return AEMS_EXIT_INPUT;
-    }
-    const char *dir = argv[optind];
+    const char *dir = a.pos[0];
     long *ids = NULL;
     size_t n = 0;
     aems_error err;
@@ -327,26 +294,19 @@ static int cmd_resubmit(int argc, char **argv)
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? AEMS_EXIT_OK : AEMS_EXIT_INTERNAL;
 }
 
+/* `aems doe collect DIR`: one table of every point, printed, and collect.csv/.json and the
+ * report written. */
 static int cmd_collect(int argc, char **argv)
 {
-    int key;
-    optind = 1;
-    while ((key = next_option(argc, argv, collect_opts)) != -1) {
-        if (key == OPT_HELP) {
-            usage_one(stdout, 4);
-            return AEMS_EXIT_OK;
-        }
-        usage_one(stderr, 4);
-        return AEMS_EXIT_INPUT;
-    }
-    if (optind != argc - 1) {
-        usage_one(stderr, 4);
-        return AEMS_EXIT_INPUT;
-    }
+    cli_args a;
+    int early = doe_begin(DOE_COLLECT, argc, argv, 1, &a);
+    if (early >= 0)
+        return early;
+    const char *dir = a.pos[0];
     static aems_doe_table t;
     aems_error err;
     aems_error_clear(&err);
-    int rc = aems_doe_collect(argv[optind], &t, &err);
+    int rc = aems_doe_collect(dir, &t, &err);
     if (rc != AEMS_OK) {
         fprintf(stderr, "aems doe collect: %s\n", cli_error_text(&err));
         aems_doe_table_free(&t);
@@ -372,12 +332,13 @@ static int cmd_collect(int argc, char **argv)
     }
     printf("aems doe collect: %zu points: %zu ok, %zu failed, %zu not run, %zu invalid; "
            "%s/doe_report.html\n", t.n_rows, t.n_ok, t.n_failed, t.n_missing, t.n_invalid,
-           argv[optind]);
+           dir);
     int all_ok = t.n_ok + t.n_invalid == t.n_rows;
     aems_doe_table_free(&t);
     return all_ok ? AEMS_EXIT_OK : AEMS_EXIT_VERDICT;
 }
 
+/* `aems doe [SUBCOMMAND]`: the generator, or the subcommand argv[1] names. */
 int aems_cli_doe(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {

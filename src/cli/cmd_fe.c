@@ -1,9 +1,8 @@
 /* cmd_fe.c — `aems fe DIR [--run]`: read what OpenRadioss wrote for the decks in DIR and
  * lay it over the LMS of `aems run -o DIR` (include/aems/feresults.h, docs/fe-results.md):
  * DIR/fe.json, DIR/fe_history.csv, DIR/fe_report.html. With --run, OpenRadioss is run on
- * DIR/aems_crash.k first. Options are parsed with getopt_long from one static table, which
- * also gives --help. */
-#include <getopt.h>
+ * DIR/aems_crash.k first. Options come from one static cli_option table (cli_parse reads
+ * argv from it, cli_usage prints --help from it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,37 +15,30 @@
 /* Exit status when --run finds no solver (documented in --help and docs/fe-results.md). */
 #define FE_EXIT_NO_SOLVER AEMS_EXIT_INTERNAL
 
-static const struct fe_opt {
-    struct option o;
-    const char *arg, *help;
-} fe_opts[] = {
-    {{"run", no_argument, NULL, 'r'}, NULL,
-     "run OpenRadioss (Starter, then Engine) on DIR/aems_crash.k first"},
-    {{"openradioss", required_argument, NULL, 'O'}, "DIR",
+enum { OPT_RUN = 1, OPT_OPENRADIOSS, OPT_THREADS, OPT_JSON };
+
+/* The option table: cli_parse reads argv from it and cli_usage prints --help from it. */
+static const cli_option options[] = {
+    {"run", OPT_RUN, 0, NULL, "run OpenRadioss (Starter, then Engine) on DIR/aems_crash.k first"},
+    {"openradioss", OPT_OPENRADIOSS, 0, "DIR",
      "OpenRadioss install (exec/ and hm_cfg_files/); else $AEMS_OPENRADIOSS, else PATH"},
-    {{"threads", required_argument, NULL, 't'}, "N", "OpenMP threads of the run (default 2)"},
-    {{"json", no_argument, NULL, 'j'}, NULL, "print fe.json to stdout as well"},
-    {{"help", no_argument, NULL, 'h'}, NULL, "this text"},
+    {"threads", OPT_THREADS, 0, "N", "OpenMP threads of the run (default 2)"},
+    {"json", OPT_JSON, 0, NULL, "print fe.json to stdout as well"},
+    {0},
 };
-#define N_FE_OPTS (sizeof fe_opts / sizeof fe_opts[0])
 
-static void usage(FILE *out)
-{
-    fprintf(out, "usage: aems fe DIR [OPTIONS]\n"
-                 "  Reads OpenRadioss' time history (aems_crashT01 + _TITLES, or\n"
-                 "  aems_crashT01.csv), its listings (aems_crash_0000.out, _0001.out), the deck\n"
-                 "  aems_crash.k and the LMS results (summary.json, lms_history.csv) in DIR and\n"
-                 "  writes DIR/fe.json, DIR/fe_history.csv and DIR/fe_report.html.\n");
-    for (size_t i = 0; i < N_FE_OPTS; i++) {
-        char left[48];
-        snprintf(left, sizeof left, "--%s%s%s", fe_opts[i].o.name, fe_opts[i].arg ? " " : "",
-                 fe_opts[i].arg ? fe_opts[i].arg : "");
-        fprintf(out, "  %-20s %s\n", left, fe_opts[i].help);
-    }
-    fprintf(out, "exit status: 0 ok, 2 unusable input (no deck or time history), 3 no\n"
-                 "             OpenRadioss found for --run, a failed run or an internal error\n");
-}
+static const cli_command command = {
+    "fe", "DIR [OPTIONS]",
+    "  Reads OpenRadioss' time history (aems_crashT01 + _TITLES, or\n"
+    "  aems_crashT01.csv), its listings (aems_crash_0000.out, _0001.out), the deck\n"
+    "  aems_crash.k and the LMS results (summary.json, lms_history.csv) in DIR and\n"
+    "  writes DIR/fe.json, DIR/fe_history.csv and DIR/fe_report.html.\n",
+    options,
+    "exit status: 0 ok, 2 unusable input (no deck or time history), 3 no\n"
+    "             OpenRadioss found for --run, a failed run or an internal error\n",
+};
 
+/* The FE-against-LMS table of `aems fe` (what fe.json holds, for a reader). */
 static void print_summary(const aems_fe_results *r)
 {
     const aems_fe_listing *l = &r->listing;
@@ -76,47 +68,36 @@ static void print_summary(const aems_fe_results *r)
     printf("wrote %s/fe.json, %s/fe_history.csv, %s/fe_report.html\n", r->dir, r->dir, r->dir);
 }
 
+/* `aems fe DIR`: parse, optionally run OpenRadioss, read its results against the LMS run
+ * through the pipeline's steps, write fe.json/fe_history.csv/fe_report.html and print. */
 int aems_cli_fe(int argc, char **argv)
 {
-    struct option longopts[N_FE_OPTS + 1];
-    for (size_t i = 0; i < N_FE_OPTS; i++)
-        longopts[i] = fe_opts[i].o;
-    memset(&longopts[N_FE_OPTS], 0, sizeof longopts[0]);
     int run = 0, json = 0;
     long threads = 2;
-    const char *install = NULL;
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'r': run = 1; break;
-        case 'j': json = 1; break;
-        case 'O': install = optarg; break;
-        case 't':
-            if (cli_parse_long("--threads", optarg, 1, 256, &threads))
+    const char *install = NULL, *dir = NULL;
+    cli_args a;
+    int early = cli_begin(&command, argc, argv, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        switch (a.opt[i].key) {
+        case OPT_RUN: run = 1; break;
+        case OPT_JSON: json = 1; break;
+        case OPT_OPENRADIOSS: install = a.opt[i].value; break;
+        case OPT_THREADS:
+            if (cli_parse_long("--threads", a.opt[i].value, 1, 256, &threads))
                 return AEMS_EXIT_INPUT;
             break;
-        case 'h': usage(stdout); return AEMS_EXIT_OK;
-        case ':':
-            fprintf(stderr, "aems fe: %s: missing value\n", argv[optind - 1]);
-            return AEMS_EXIT_INPUT;
-        default:
-            fprintf(stderr, "aems fe: unknown option '%s'\n", argv[optind - 1]);
-            usage(stderr);
-            return AEMS_EXIT_INPUT;
+        default: break;
         }
     }
-    if (optind >= argc) {
+    if (cli_one_positional(&command, &a, "DIR", &dir) != 0)
+        return AEMS_EXIT_INPUT;
+    if (!dir) {
         fprintf(stderr, "aems fe: missing DIR\n");
-        usage(stderr);
+        cli_usage(&command, stderr);
         return AEMS_EXIT_INPUT;
     }
-    if (optind + 1 < argc) {
-        fprintf(stderr, "aems fe: one DIR only ('%s' and '%s')\n", argv[optind], argv[optind + 1]);
-        return AEMS_EXIT_INPUT;
-    }
-    const char *dir = argv[optind];
     aems_error err;
     aems_error_clear(&err);
     if (run) {

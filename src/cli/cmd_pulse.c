@@ -1,8 +1,8 @@
 /* cmd_pulse.c — `aems pulse [DESIGN.xml]`: the payload pulse of the design's LMS run for an
  * occupant (sled) model, as an LS-DYNA *DEFINE_CURVE include with a prescribed-motion stub
  * and as CSV, and its occupant load criterion (issue 14 items 1–2, docs/pulse.md). Parses,
- * calls the pipeline and src/pulse/, prints. */
-#include <getopt.h>
+ * calls the pipeline's steps, prints. Options come from one static cli_option table (cli_parse
+ * reads argv from it, cli_usage prints --help from it). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,39 +14,29 @@
 #include "aems/pulse.h"
 #include "cli.h"
 
-enum { OPT_HELP = 'h', OPT_OUT = 'o', OPT_CSV = 1000, OPT_FILTER, OPT_DT, OPT_KIND, OPT_UNITS,
-       OPT_PID };
+enum { OPT_OUT = 'o', OPT_CSV = 1000, OPT_FILTER, OPT_DT, OPT_KIND, OPT_UNITS, OPT_PID };
 
-/* The option table: getopt_long's entries and the help lines, one row each. */
-static const struct pulse_option {
-    struct option lo;
-    const char *arg, *help;
-} options[] = {
-    {{"output", required_argument, NULL, OPT_OUT}, "FILE", "the LS-DYNA include (default pulse.k; - for stdout)"},
-    {{"csv", required_argument, NULL, OPT_CSV}, "FILE", "also the pulse as CSV (t_s, v_m_per_s, decel_g)"},
-    {{"filter", required_argument, NULL, OPT_FILTER}, "F", "raw (default), cfc60 or cfc180: the deceleration's filter"},
-    {{"dt", required_argument, NULL, OPT_DT}, "S", "output interval in s (default 1e-4: the LMS's 10 kHz)"},
-    {{"kind", required_argument, NULL, OPT_KIND}, "K", "velocity (default) or deceleration (adds the acceleration curve)"},
-    {{"units", required_argument, NULL, OPT_UNITS}, "U", "mm-ms-kg (default), si or mm-s-tonne"},
-    {{"sled-pid", required_argument, NULL, OPT_PID}, "N", "the sled's rigid part in the stub (default 1)"},
-    {{"help", no_argument, NULL, OPT_HELP}, NULL, "this help"},
+/* The option table: cli_parse reads argv from it and cli_usage prints --help from it. */
+static const cli_option options[] = {
+    {"output", OPT_OUT, 'o', "FILE", "the LS-DYNA include (default pulse.k; - for stdout)"},
+    {"csv", OPT_CSV, 0, "FILE", "also the pulse as CSV (t_s, v_m_per_s, decel_g)"},
+    {"filter", OPT_FILTER, 0, "F", "raw (default), cfc60 or cfc180: the deceleration's filter"},
+    {"dt", OPT_DT, 0, "S", "output interval in s (default 1e-4: the LMS's 10 kHz)"},
+    {"kind", OPT_KIND, 0, "K",
+     "velocity (default) or deceleration (adds the acceleration curve)"},
+    {"units", OPT_UNITS, 0, "U", "mm-ms-kg (default), si or mm-s-tonne"},
+    {"sled-pid", OPT_PID, 0, "N", "the sled's rigid part in the stub (default 1)"},
+    {0},
 };
-#define N_OPTIONS (sizeof options / sizeof options[0])
 
-static void usage(FILE *out)
-{
-    fprintf(out, "usage: aems pulse [DESIGN.xml] [OPTIONS]\n"
-                 "the payload (m1) pulse of the LMS run for a sled model, and its occupant load\n"
-                 "criterion (OLC, Euro NCAP TB 027, on the CFC 180 pulse); without DESIGN.xml the\n"
-                 "built-in paper validation case\n");
-    for (size_t i = 0; i < N_OPTIONS; i++) {
-        char left[40];
-        snprintf(left, sizeof left, "--%s%s%s", options[i].lo.name, options[i].arg ? " " : "",
-                 options[i].arg ? options[i].arg : "");
-        fprintf(out, "  %-18s %s\n", left, options[i].help);
-    }
-    fprintf(out, "exit status: 0 ok, 2 unusable input, 3 internal error\n");
-}
+static const cli_command command = {
+    "pulse", "[DESIGN.xml] [OPTIONS]",
+    "the payload (m1) pulse of the LMS run for a sled model, and its occupant load\n"
+    "criterion (OLC, Euro NCAP TB 027, on the CFC 180 pulse); without DESIGN.xml the\n"
+    "built-in paper validation case\n",
+    options,
+    "exit status: 0 ok, 2 unusable input, 3 internal error\n",
+};
 
 /* Write the include (or the CSV) to path atomically, or to stdout for "-". */
 static int write_to(const char *path, const aems_pulse *p, const aems_pulse_write_options *o,
@@ -74,34 +64,35 @@ static int write_to(const char *path, const aems_pulse *p, const aems_pulse_writ
     return 0;
 }
 
+/* `aems pulse`: parse, run the pipeline on the design, turn m1's deceleration into the sled
+ * pulse and its OLC (the pipeline's pulse step), write the include (and CSV) and print. */
 int aems_cli_pulse(int argc, char **argv)
 {
-    struct option lo[N_OPTIONS + 1];
-    for (size_t i = 0; i < N_OPTIONS; i++)
-        lo[i] = options[i].lo;
-    memset(&lo[N_OPTIONS], 0, sizeof lo[0]);
-    const char *out = "pulse.k", *csv = NULL;
+    const char *out = "pulse.k", *csv = NULL, *file = NULL;
     double cfc = 0, dt = 1e-4;
     long pid = 1;
     aems_pulse_write_options wo = {AEMS_PULSE_VELOCITY, "mm-ms-kg", 1, 9001, NULL};
-    int key;
-    optind = 1;
-    while ((key = getopt_long(argc, argv, "ho:", lo, NULL)) != -1) {
-        switch (key) {
-        case OPT_HELP: usage(stdout); return AEMS_EXIT_OK;
-        case OPT_OUT: out = optarg; break;
-        case OPT_CSV: csv = optarg; break;
+    static aems_design design;
+    cli_args a;
+    int early = cli_begin(&command, argc, argv, &a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *val = a.opt[i].value;
+        switch (a.opt[i].key) {
+        case OPT_OUT: out = val; break;
+        case OPT_CSV: csv = val; break;
         case OPT_FILTER:
-            if (!strcmp(optarg, "raw")) cfc = 0;
-            else if (!strcmp(optarg, "cfc60")) cfc = 60;
-            else if (!strcmp(optarg, "cfc180")) cfc = 180;
+            if (!strcmp(val, "raw")) cfc = 0;
+            else if (!strcmp(val, "cfc60")) cfc = 60;
+            else if (!strcmp(val, "cfc180")) cfc = 180;
             else {
-                fprintf(stderr, "aems pulse: --filter: '%s' is not raw, cfc60 or cfc180\n", optarg);
+                fprintf(stderr, "aems pulse: --filter: '%s' is not raw, cfc60 or cfc180\n", val);
                 return AEMS_EXIT_INPUT;
             }
             break;
         case OPT_DT:
-            if (cli_parse_double("--dt", optarg, &dt) != 0)
+            if (cli_parse_double("--dt", val, &dt) != 0)
                 return AEMS_EXIT_INPUT;
             if (!(dt >= 1e-6 && dt <= 1e-2)) {
                 fprintf(stderr, "aems pulse: --dt: %g s is outside 1e-6 .. 1e-2 s\n", dt);
@@ -109,34 +100,33 @@ int aems_cli_pulse(int argc, char **argv)
             }
             break;
         case OPT_KIND:
-            if (!strcmp(optarg, "velocity")) wo.kind = AEMS_PULSE_VELOCITY;
-            else if (!strcmp(optarg, "deceleration")) wo.kind = AEMS_PULSE_DECELERATION;
+            if (!strcmp(val, "velocity")) wo.kind = AEMS_PULSE_VELOCITY;
+            else if (!strcmp(val, "deceleration")) wo.kind = AEMS_PULSE_DECELERATION;
             else {
-                fprintf(stderr, "aems pulse: --kind: '%s' is not velocity or deceleration\n", optarg);
+                fprintf(stderr, "aems pulse: --kind: '%s' is not velocity or deceleration\n",
+                        val);
                 return AEMS_EXIT_INPUT;
             }
             break;
         case OPT_UNITS:
-            if (strcmp(optarg, "si") && strcmp(optarg, "mm-ms-kg") && strcmp(optarg, "mm-s-tonne")) {
-                fprintf(stderr, "aems pulse: --units: '%s' is not si, mm-ms-kg or mm-s-tonne\n", optarg);
+            if (strcmp(val, "si") && strcmp(val, "mm-ms-kg") && strcmp(val, "mm-s-tonne")) {
+                fprintf(stderr, "aems pulse: --units: '%s' is not si, mm-ms-kg or mm-s-tonne\n",
+                        val);
                 return AEMS_EXIT_INPUT;
             }
-            wo.units = optarg;
+            wo.units = val;
             break;
         case OPT_PID:
-            if (cli_parse_long("--sled-pid", optarg, 1, 99999999, &pid) != 0)
+            if (cli_parse_long("--sled-pid", val, 1, 99999999, &pid) != 0)
                 return AEMS_EXIT_INPUT;
             wo.sled_pid = pid;
             break;
-        default: usage(stderr); return AEMS_EXIT_INPUT;
+        default: break;
         }
     }
-    if (optind < argc - 1) {
-        fprintf(stderr, "aems pulse: one design file only\n");
+    if (cli_one_positional(&command, &a, "design file", &file) != 0)
         return AEMS_EXIT_INPUT;
-    }
-    static aems_design design;
-    if (cli_load_design(optind < argc ? argv[optind] : NULL, &design) != 0)
+    if (cli_load_design(file, &design) != 0)
         return AEMS_EXIT_INPUT;
     static aems_pipeline_result res;
     aems_pipeline_result_init(&res);
