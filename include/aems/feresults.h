@@ -68,6 +68,29 @@ void aems_th_free(aems_th *th);
  * or -1. */
 long aems_th_find_group(const aems_th *th, const char *group, long id, const char *var);
 
+/* ---- LS-DYNA ASCII output files -------------------------------------------------------- */
+
+/* The six files aems's LS-DYNA deck asks for (*DATABASE_GLSTAT, _MATSUM, _RWFORC, _NODOUT,
+ * _SECFORC, _RBDOUT), named as LS-DYNA names them. */
+typedef enum aems_lsascii_kind {
+    AEMS_LSASCII_GLSTAT = 0,   /* global columns named by their label ("kinetic energy") */
+    AEMS_LSASCII_MATSUM,       /* part columns IE, KE, XMOM.., XRBV.., HE, MASS */
+    AEMS_LSASCII_RWFORC,       /* group RWFORC, id = wall: FN FX FY FZ */
+    AEMS_LSASCII_NODOUT,       /* group NODOUT, id = node: DX..AZ, X Y Z (RX..ARZ) */
+    AEMS_LSASCII_SECFORC,      /* group SECFORC, id = section: FX FY FZ FMAG MX.. CX.. AREA */
+    AEMS_LSASCII_RBDOUT,       /* group RBDOUT, id = rigid body: X.., DX..RDZ, VX.., AX.., L* */
+    AEMS_LSASCII_N
+} aems_lsascii_kind;
+
+/* The file name of a kind ("glstat"), "" for none. */
+const char *aems_lsascii_name(int kind);
+
+/* Read one LS-DYNA ASCII output file into a table (column 0 time, one row per output
+ * time, values in the deck's units; source = the file kind). AEMS_EPARSE names FILE:LINE
+ * (a state listing other items than the first, a malformed number line); a last state cut
+ * short is dropped. */
+int aems_lsascii_read(const char *path, int kind, aems_th *out, aems_error *err);
+
 /* ---- solver listings ------------------------------------------------------------------ */
 
 #define AEMS_FE_MSG_MAX 16
@@ -115,6 +138,10 @@ typedef struct aems_fe_result_member {
     int region;
     double energy_J_fe;
     double mean_force_N_fe;                  /* energy / its region's max crush */
+    /* LS-DYNA secforc (section id = part id): the mean axial section force over the
+     * region's crush, (1/δmax) ∫ −FX dδ (loading steps only); NAN without secforc */
+    double section_force_mean_N_fe;
+    double pm_dynamic_N_crush;               /* the crush model's Pm,dyn (design.json) */
 } aems_fe_result_member;
 
 /* One row of the difference table. */
@@ -169,6 +196,8 @@ typedef struct aems_fe_results {
     aems_fe_hist fe;
     aems_lms_hist lms;
     char note[512];                          /* what was assumed (crush-2 without bumper) */
+    /* LS-DYNA ASCII files found in DIR (aems_lsascii_kind order): output times read, 0 absent */
+    size_t lsascii_rows[AEMS_LSASCII_N];
 } aems_fe_results;
 
 /* Read DIR (files above) and compute the comparison. AEMS_ENOTFOUND when DIR holds no time

@@ -535,9 +535,12 @@ static int read_history(const char *dir, aems_fe_results *r, aems_th *th, aems_e
         snprintf(r->th_file, sizeof r->th_file, "%.1000s", csv);
         return aems_th_read_csv(csv, th, err);
     }
-    return aems_error_set(err, AEMS_ENOTFOUND, "%s: no OpenRadioss time history (%sT01 or "
-                          "%sT01.csv): run the solver on %s first (aems fe %s --run)", dir,
-                          RUN_NAME, RUN_NAME, DECK_NAME, dir);
+    int rc = fe_lsdyna_history(dir, th, r->th_file, sizeof r->th_file, r->lsascii_rows, err);
+    if (rc != AEMS_ENOTFOUND)
+        return rc;
+    return aems_error_set(err, AEMS_ENOTFOUND, "%s: no time history (OpenRadioss' %sT01 or "
+                          "%sT01.csv, or LS-DYNA's nodout): run the solver on %s first (aems "
+                          "fe %s --run)", dir, RUN_NAME, RUN_NAME, DECK_NAME, dir);
 }
 
 static void read_listings(const char *dir, aems_fe_results *r)
@@ -603,7 +606,8 @@ int aems_fe_read_dir(const char *dir, aems_fe_results *r, aems_error *err)
     }
     read_listings(dir, r);
     /* T01 and th_to_csv are OpenRadioss' formats (the T01 banner says so too) */
-    snprintf(r->solver_name, sizeof r->solver_name, "OpenRadioss");
+    snprintf(r->solver_name, sizeof r->solver_name, "%s",
+             strcmp(th.source, "LS-DYNA ASCII") ? "OpenRadioss" : "LS-DYNA");
     snprintf(r->units, sizeof r->units, "%s", d->units);
     const double L = d->len_m, T = d->time_s, M = d->mass_kg;
     const double F = M * L / (T * T), E = M * L * L / (T * T), V = L / T, A = L / (T * T);
@@ -746,6 +750,10 @@ int aems_fe_read_dir(const char *dir, aems_fe_results *r, aems_error *err)
         aems_fe_result_member *m = &r->member[i];
         double c = r->region[m->region - 1].crush_max_m_fe;
         m->mean_force_N_fe = c > 0 ? m->energy_J_fe / c : NAN;
+    }
+    if ((rc = fe_secforc_members(dir, r, L, T, F, r->lsascii_rows, err)) != AEMS_OK) {
+        aems_fe_results_free(r);
+        return rc;
     }
     double esum = r->region[0].energy_J_fe + r->region[1].energy_J_fe;
     r->energy_share2_fe = esum > 0 ? r->region[1].energy_J_fe / esum : NAN;

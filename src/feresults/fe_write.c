@@ -92,8 +92,16 @@ static cJSON *results_json(const aems_fe_results *r)
         cJSON_AddNumberToObject(o, "region", m->region);
         add_num(o, "energy_J_fe", m->energy_J_fe);
         add_num(o, "mean_force_N_fe", m->mean_force_N_fe);
+        add_num(o, "section_force_mean_N_fe", m->section_force_mean_N_fe);
+        add_num(o, "pm_dynamic_N_crush", m->pm_dynamic_N_crush);
+        add_num(o, "section_force_over_pm_dynamic",
+                m->section_force_mean_N_fe / m->pm_dynamic_N_crush);
         cJSON_AddItemToArray(mem, o);
     }
+    cJSON *ls = cJSON_AddObjectToObject(root, "lsdyna_ascii_rows");
+    for (int k = 0; k < AEMS_LSASCII_N; k++)
+        if (r->lsascii_rows[k])
+            cJSON_AddNumberToObject(ls, aems_lsascii_name(k), (double)r->lsascii_rows[k]);
     add_num(root, "energy_share_region2_fe", r->energy_share2_fe);
     add_num(root, "energy_share_region2_lms", r->energy_share2_lms);
     cJSON_AddStringToObject(root, "crash_mode_fe", r->crash_mode_fe);

@@ -574,9 +574,10 @@ static void fe_tables(const aems_fe_results *r, rpt_table *t)
     rpt_table *m = &t[2];
     snprintf(m->id, sizeof m->id, "table-fe-members");
     snprintf(m->title, sizeof m->title, "Members in the FE run");
-    m->n_cols = 4;
-    const char *mh[] = {"member", "region", "energy (kJ)", "energy / region crush (kN)"};
-    for (size_t k = 0; k < 4; k++)
+    m->n_cols = 6;
+    const char *mh[] = {"member", "region", "energy (kJ)", "energy / region crush (kN)",
+                        "mean section force (kN, secforc)", "Pm,dyn crush model (kN)"};
+    for (size_t k = 0; k < 6; k++)
         snprintf(m->head[k], RPT_CELL, "%s", mh[k]);
     for (size_t i = 0; i < r->n_members && m->n_rows < RPT_MAX_ROWS; i++) {
         char (*mc)[RPT_CELL] = m->cell[m->n_rows++];
@@ -584,6 +585,8 @@ static void fe_tables(const aems_fe_results *r, rpt_table *t)
         snprintf(mc[1], RPT_CELL, "%d", r->member[i].region);
         fe_cell(mc[2], r->member[i].energy_J_fe * 1e-3, "%.3f");
         fe_cell(mc[3], r->member[i].mean_force_N_fe * 1e-3, "%.2f");
+        fe_cell(mc[4], r->member[i].section_force_mean_N_fe * 1e-3, "%.2f");
+        fe_cell(mc[5], r->member[i].pm_dynamic_N_crush * 1e-3, "%.2f");
     }
 }
 
