@@ -161,10 +161,9 @@ cmp -s "$tmp/sp.json" "$tmp/sp2.json" || fail "sweep --tuning paper differs from
 import json, sys
 sc, sp, lc, lp = (json.load(open(f)) for f in sys.argv[1:5])
 c, p = sc["chosen"], sp["chosen"]
-assert c["x1_max_m"] == lc["metrics"]["x1_max_m"], (c["x1_max_m"], lc["metrics"]["x1_max_m"])
-assert c["peak_decel_g"] == lc["metrics"]["peak_decel_g"]
+assert c["metrics"] == lc["metrics"], (c["metrics"], lc["metrics"])
 assert c["fp1_N"] == lc["tuning"]["fp1_N"] and c["fp2_N"] == lc["tuning"]["fp2_N"]
-assert p["x1_max_m"] == lp["metrics"]["x1_max_m"] and p["fp1_N"] == lp["tuning"]["fp1_N"]
+assert p["metrics"]["x1_max_m"] == lp["metrics"]["x1_max_m"] and p["fp1_N"] == lp["tuning"]["fp1_N"]
 EOF2
 "$AEMS" sweep --tuning nope >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "sweep --tuning nope exit"
 exit 0

@@ -74,14 +74,23 @@ with tempfile.TemporaryDirectory() as d:
     check(rc == 0, "--csv exits 0 (%s)" % err)
     with open(path) as f:
         rows = list(csv.reader(f))
+    # the columns of lms_history.csv (one writer since issue 11, aems_lms_history_write_csv)
     check(rows[0] == ["t_s", "x1_m", "x2_m", "v1_m_per_s", "v2_m_per_s", "a1_m_per_s2",
-                      "a2_m_per_s2", "F1_N", "F2_N", "ke_J", "W1_J", "W2_J", "U1_J", "U2_J",
-                      "mode1", "mode2", "is_event"], "CSV header with units")
+                      "a2_m_per_s2", "decel1_g", "d1_m", "d2_m", "f1_N", "f2_N", "ke_J",
+                      "work1_J", "work2_J", "stored1_J", "stored2_J", "mode1", "mode2",
+                      "event"], "CSV header with units")
     check(len(rows) > 1001, "CSV has >= 1001 samples at 1e-4 s (%d)" % len(rows))
     check(float(rows[1][0]) == 0.0 and abs(float(rows[-1][0]) - 0.1) < 1e-12, "CSV spans 0..t_end")
     check(rows[1][3] == "10", "v1(0) = V0")
-    check(any(r[16] == "1" for r in rows[1:]), "CSV marks event rows")
+    check(any(r[19] == "1" for r in rows[1:]), "CSV marks event rows")
     check(not [n for n in os.listdir(d) if n != "h.csv"], "no temporary file left")
+    # one history writer: `aems lms --csv` of the built-in case is aems run's lms_history.csv
+    run_dir = os.path.join(d, "run")
+    subprocess.run([AEMS, "run", "-o", run_dir], capture_output=True)
+    rc, _, err = run("--csv", os.path.join(d, "builtin.csv"))
+    with open(os.path.join(d, "builtin.csv"), "rb") as f, \
+            open(os.path.join(run_dir, "lms_history.csv"), "rb") as g:
+        check(rc == 0 and f.read() == g.read(), "aems lms --csv = lms_history.csv of aems run")
     # an unwritable CSV path: exit 2, nothing written
     rc, _, err = run("--csv", os.path.join(d, "no", "such", "dir.csv"), *T2)
     check(rc == 2 and "cannot write" in err, "unwritable --csv: exit 2 (%d, %s)" % (rc, err))

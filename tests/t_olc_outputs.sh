@@ -54,9 +54,9 @@ pt = [r for r in rows if r["r"] == "1.6" and r["gamma"] == "1.2"][0]
 assert abs(float(pt["olc_g"]) - one) < 1e-8, (pt["olc_g"], one)
 assert abs(one - 13.91101) < 1e-4, one
 s = json.load(open(sys.argv[3]))
-assert abs(s["chosen"]["olc_g"] - one) < 1e-12 and s["rules"]["olc_max_g"] == 0
+assert abs(s["chosen"]["metrics"]["olc_g"] - one) < 1e-12 and s["rules"]["olc_max_g"] == 0
 assert s["rule_fail_count"]["rule6"] == 0
-assert abs(s["runner_up"]["olc_g"] - 14.0105) < 1e-3, s["runner_up"]
+assert abs(s["runner_up"]["metrics"]["olc_g"] - 14.0105) < 1e-3, s["runner_up"]
 PY
 # rule 6 at 13.95 g keeps the choice (13.91 g) and removes the runner-up (14.01 g)
 "$AEMS" sweep --t-end 0.2 --max-olc-g 13.95 --json > "$tmp/s6.json" || fail "sweep --max-olc-g"
@@ -69,7 +69,7 @@ assert s["rule_fail_count"]["rule6"] == 127, s["rule_fail_count"]
 PY
 # on the CFC 60 pulse the OLC of a smooth LMS pulse moves little (< 1 %)
 "$AEMS" sweep --t-end 0.2 --r 1.6 --gamma 1.2 --olc-cfc 60 --json > "$tmp/s60.json" || fail "--olc-cfc 60"
-"$PY" -c "import json,sys; v=json.load(open(sys.argv[1]))['chosen']['olc_g']; assert abs(v-13.911)/13.911 < 0.01 and v != 13.911010029524386, v" "$tmp/s60.json" \
+"$PY" -c "import json,sys; v=json.load(open(sys.argv[1]))['chosen']['metrics']['olc_g']; assert abs(v-13.911)/13.911 < 0.01 and v != 13.911010029524386, v" "$tmp/s60.json" \
   || fail "--olc-cfc 60 value"
 for opt in "--olc-cfc 100" "--max-olc-g -1" "--max-olc-g x"; do
   # shellcheck disable=SC2086

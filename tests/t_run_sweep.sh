@@ -33,7 +33,10 @@ assert abs(m["peak_decel_cfc_g"] - 23.4) < 0.05, m["peak_decel_cfc_g"]
 ch = s["sweep"]["chosen"]
 # the sweep point (Taylor series) and the chosen case's own run (CVODE) agree to 1e-4 g
 assert abs(ch["cfc60_peak_g"] - m["peak_decel_cfc_g"]) < 1e-4, (ch["cfc60_peak_g"], m["peak_decel_cfc_g"])
-assert abs(ch["x1_max_m"] - m["x1_max_m"]) < 1e-7, (ch["x1_max_m"], m["x1_max_m"])
+assert abs(ch["metrics"]["x1_max_m"] - m["x1_max_m"]) < 1e-7, (ch["metrics"]["x1_max_m"], m["x1_max_m"])
+# one metrics object everywhere (issue 11): the same keys in the sweep point and summary.json
+assert set(ch["metrics"]) == set(m) - {"peak_decel_cfc_g", "clip3ms_cfc_g", "cfc_class"}, set(m) ^ set(ch["metrics"])
+assert m["n_impacts"] >= 0 and "b1_N_per_m" in s["tuning"] and s["solver"]["method"] in ("Adams", "BDF")
 assert "sweep" in s and s["inputs"]["sweep"]["swept"] is True
 PY
 "$AEMS" run examples/paper-preliminary.xml -o "$tmp/b" >/dev/null 2>&1

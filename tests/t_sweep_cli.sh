@@ -25,7 +25,8 @@ d = json.load(open(sys.argv[1]))
 c, u = d["chosen"], d["runner_up"]
 assert abs(c["r"] - 1.6) < 1e-9 and abs(c["gamma"] - 1.2) < 1e-9, c
 assert abs(u["r"] - 1.5) < 1e-9 and abs(u["gamma"] - 1.2) < 1e-9, u
-assert abs(c["peak_decel_g"] - 34.93645) < 1e-4, c
+assert abs(c["metrics"]["peak_decel_g"] - 34.93645) < 1e-4, c
+assert c["metrics"]["crash_mode"] == "CM1" and c["crash_mode_r_plus_dr"] == 1, c
 assert abs(c["cfc60_peak_g"] - 23.4) < 0.05, c
 assert d["points"] == 308, d["points"]
 assert 2 <= d["feasible"] < 308, d["feasible"]

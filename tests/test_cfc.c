@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "aems/filter.h"
+#include "aems/lms.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -260,6 +261,40 @@ static void test_clip_matches_definition(void **state)
     }
 }
 
+/* aems_decel_measures (issue 11: the one CFC peak and 3 ms clip of the sweep and the pipeline):
+ * on a half-sine pulse it equals aems_cfc_filter + the peak + aems_clip_level to the bit; a
+ * record with a NaN sample has no measures (the sweep used to count it as 0 g). */
+static void test_decel_measures(void **state)
+{
+    (void)state;
+    enum { N = 1001 };
+    static double a1[N], d[N], ref[N];
+    for (int k = 0; k < N; k++) {
+        double t = k * AEMS_DECEL_DT_S;
+        a1[k] = t < 0.08 ? -25.0 * AEMS_G_M_PER_S2 * sin(M_PI * t / 0.08) : 0.0;
+        ref[k] = -a1[k] / AEMS_G_M_PER_S2;
+    }
+    aems_cfc_coeffs c;
+    assert_int_equal(aems_cfc_coeffs_compute(60.0, AEMS_DECEL_DT_S, &c, NULL), AEMS_OK);
+    assert_int_equal(aems_cfc_filter(60.0, AEMS_DECEL_DT_S, ref, ref, N, NULL), AEMS_OK);
+    double peak_ref = -INFINITY;
+    for (int k = 0; k < N; k++)
+        peak_ref = fmax(peak_ref, ref[k]);
+    double clip_ref = aems_clip_level(ref, N, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S);
+    double peak, clip;
+    aems_decel_from_a1(a1, N, d);
+    aems_decel_measures(&c, d, N, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, &peak, &clip);
+    assert_true(peak == peak_ref && clip == clip_ref);
+    assert_true(peak > 24.0 && peak < 25.0 && clip < peak && clip > 23.0);
+    assert_memory_equal(d, ref, sizeof ref);
+    a1[500] = NAN;
+    aems_decel_from_a1(a1, N, d);
+    aems_decel_measures(&c, d, N, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, &peak, &clip);
+    assert_true(isnan(peak) && isnan(clip));
+    aems_decel_measures(&c, d, 0, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, &peak, &clip);
+    assert_true(isnan(peak) && isnan(clip));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -273,6 +308,7 @@ int main(void)
         cmocka_unit_test(test_clip_trapezoid),
         cmocka_unit_test(test_clip_cumulative),
         cmocka_unit_test(test_clip_matches_definition),
+        cmocka_unit_test(test_decel_measures),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

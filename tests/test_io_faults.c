@@ -87,8 +87,8 @@ static void remove_tree(const char *dir)
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
             continue;
         snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-        if (rmdir(p) != 0)
-            unlink(p);
+        if (unlink(p) != 0)
+            remove_tree(p); /* a folder (a backup or staging folder left behind) */
     }
     closedir(d);
     rmdir(dir);
@@ -339,6 +339,7 @@ static void test_null_error_record(void **state)
 /* ---- aems_outset: a set of files, all new or all old (issue 12, F09) -------------------- */
 
 extern int (*aems_outset_renameat)(int, const char *, int, const char *);
+extern int (*aems_outset_restoreat)(int, const char *, int, const char *);
 static int renames_left;
 static int failing_renameat(int a, const char *b, int c, const char *d)
 {
@@ -367,20 +368,30 @@ static aems_outset *stage_four(const char *outdir)
 
 /* A rename that fails after two files moved: both are put back (a, b old again; c new file
  * never appears, d untouched), the message says so, no staging folder is left. */
-static void test_outset_rename_fails_half_way(void **state)
+/* A folder holding old files a, b and d, a, b, c, d staged into it (stage_four), and the
+ * rename of the commit set to fail after two files moved. */
+static aems_outset *old_abd_staged(char *dir, size_t size)
 {
-    (void)state;
-    char dir[256], p[300];
-    make_dir(dir, sizeof dir);
+    char p[300];
+    make_dir(dir, size);
     const char *old[] = {"a", "b", "d"};
     for (int i = 0; i < 3; i++) {
         snprintf(p, sizeof p, "%s/%s", dir, old[i]);
         put_file(p, old[i]);
     }
     aems_outset *s = stage_four(dir);
-    aems_error err;
     renames_left = 2;
     aems_outset_renameat = failing_renameat;
+    return s;
+}
+
+static void test_outset_rename_fails_half_way(void **state)
+{
+    (void)state;
+    char dir[256], p[300];
+    const char *old[] = {"a", "b", "d"};
+    aems_outset *s = old_abd_staged(dir, sizeof dir);
+    aems_error err;
     int rc = aems_outset_commit(s, "a", &err); /* order b, c, d, a: fails at d */
     aems_outset_renameat = renameat;
     assert_int_equal(rc, AEMS_EIO);
@@ -388,6 +399,7 @@ static void test_outset_rename_fails_half_way(void **state)
     assert_message(&err, p, "the previous files were restored");
     assert_non_null(strstr(err.message, strerror(EXDEV)));
     assert_null(strstr(err.message, AEMS_OUTSET_MIXED));
+    assert_int_equal(err.flags & AEMS_ERROR_OUTPUT_MIXED, 0);
     for (int i = 0; i < 3; i++) {
         snprintf(p, sizeof p, "%s/%s", dir, old[i]);
         assert_file_is(p, old[i]);
@@ -401,6 +413,37 @@ static void test_outset_rename_fails_half_way(void **state)
     snprintf(p, sizeof p, "%s/a", dir);
     assert_file_is(p, "new a");
     assert_int_equal(count_entries(dir), 4);
+    remove_tree(dir);
+}
+
+static int never_renameat(int a, const char *b, int c, const char *d)
+{
+    (void)a, (void)b, (void)c, (void)d;
+    errno = EIO;
+    return -1;
+}
+
+/* A rename that fails half way and a restore that fails too: the folder is mixed, and the
+ * error says so as a flag (AEMS_ERROR_OUTPUT_MIXED), not only in its text (cmd_run.c used to
+ * look for the text). */
+static void test_outset_restore_fails(void **state)
+{
+    (void)state;
+    char dir[256], p[300];
+    aems_outset *s = old_abd_staged(dir, sizeof dir);
+    aems_error err;
+    aems_outset_restoreat = never_renameat;
+    int rc = aems_outset_commit(s, "a", &err); /* b moved, c moved, d fails; b not restored */
+    aems_outset_renameat = renameat;
+    aems_outset_restoreat = renameat;
+    assert_int_equal(rc, AEMS_EIO);
+    assert_int_equal(err.code, AEMS_EIO);
+    assert_true(err.flags & AEMS_ERROR_OUTPUT_MIXED);
+    assert_non_null(strstr(err.message, AEMS_OUTSET_MIXED));
+    snprintf(p, sizeof p, "%s/b", dir);
+    assert_file_is(p, "new b"); /* this run's b stays: the folder is mixed */
+    aems_error_set(&err, AEMS_EIO, "again");
+    assert_int_equal(err.flags, 0); /* a new error clears the flag */
     remove_tree(dir);
 }
 
@@ -445,6 +488,7 @@ int main(void)
         cmocka_unit_test(test_final_name_is_folder),
         cmocka_unit_test(test_null_error_record),
         cmocka_unit_test(test_outset_rename_fails_half_way),
+        cmocka_unit_test(test_outset_restore_fails),
         cmocka_unit_test(test_outset_new_folder),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -35,6 +35,13 @@ typedef enum aems_error_subject_kind {
     AEMS_SUBJECT_MEMBER = 2        /* an energy-absorbing member, by its name ("k1p") */
 } aems_error_subject_kind;
 
+/* Bits of aems_error.flags: facts about the failure that a caller acts on. */
+enum {
+    /* a commit of an output set failed and its restore failed too: the output folder now
+     * mixes this run's files and the previous ones (AEMS_OUTSET_MIXED in the message) */
+    AEMS_ERROR_OUTPUT_MIXED = 1u << 0
+};
+
 /* An error as data: the message alone, and where it points as fields. A caller never parses
  * the message for them; aems_error_format renders "FILE:LINE: error: MESSAGE" from them. */
 typedef struct aems_error {
@@ -45,6 +52,7 @@ typedef struct aems_error {
     int subject_kind;                  /* aems_error_subject_kind */
     char subject[AEMS_ERROR_SUBJECT_MAX]; /* element or member name, "" if none */
     char field[AEMS_ERROR_SUBJECT_MAX];   /* attribute or field of the subject, "" if unknown */
+    unsigned flags;                    /* AEMS_ERROR_* bits, 0 if none */
 } aems_error;
 
 /* Clear an error record (code AEMS_OK, empty message, no file, line or subject). NULL is

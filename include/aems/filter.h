@@ -14,6 +14,14 @@
 extern "C" {
 #endif
 
+/* The sampling interval of the payload deceleration record that the CFC filter reads: 10 kHz
+ * (SAE J211-1 wants at least 10 kHz for CFC 60). The one definition: the pipeline's and the
+ * sweep's a1 samples and the design loader's size check use it. */
+#define AEMS_DECEL_DT_S 1e-4
+
+/* The duration of the FMVSS 208 clip (s): the "3 ms clip" of the sweep and the pipeline. */
+#define AEMS_CLIP_DURATION_S 3e-3
+
 /* Coefficients of the 2-pole Butterworth section of SAE J211-1:
  *   y_i = a0 x_i + a1 x_{i-1} + a2 x_{i-2} + b1 y_{i-1} + b2 y_{i-2}. */
 typedef struct aems_cfc_coeffs {
@@ -45,6 +53,19 @@ int aems_cfc_filter(double cfc, double dt_s, const double *x, double *y, size_t 
  * record is shorter than duration_s, n < 2, or its scratch array (2n doubles) cannot be
  * allocated. */
 double aems_clip_level(const double *y, size_t n, double dt_s, double duration_s);
+
+/* The payload deceleration in g of n uniform samples of the payload acceleration a1 (m/s^2):
+ * decel_g[k] = -a1[k]/g (a non-finite sample stays non-finite). */
+void aems_decel_from_a1(const double *a1_m_per_s2, size_t n, double *decel_g);
+
+/* The payload deceleration measures of sweep rule 5 and summary.json: decel_g[0..n) (g,
+ * interval dt_s, aems_decel_from_a1) filtered in place phaselessly with the CFC section c,
+ * its peak (*peak_g) and its clip level over clip_s (*clip_g, AEMS_CLIP_DURATION_S for the
+ * 3 ms clip). The one computation of the CFC peak and clip: the sweep and the pipeline both
+ * call it. No samples, or a non-finite one (a run that went wrong), give no measures: both
+ * NAN (rule 5 then fails) and decel_g is left as it was. */
+void aems_decel_measures(const aems_cfc_coeffs *c, double *decel_g, size_t n, double dt_s,
+                         double clip_s, double *peak_g, double *clip_g);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,7 @@
 #define AEMS_LMS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "aems/error.h"
 
@@ -231,6 +232,13 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
 /* Convenience: solver_new + solver_run + solver_free. */
 int aems_lms_simulate(const aems_lms_case *c, const aems_lms_options *o, aems_lms_result *out,
                       aems_error *err);
+
+/* The time history of r as CSV on fp, one row per sample (output interval plus every event),
+ * header with units: t_s, x1_m, x2_m, v1_m_per_s, v2_m_per_s, a1_m_per_s2, a2_m_per_s2,
+ * decel1_g, d1_m, d2_m, f1_N, f2_N, ke_J, work1_J, work2_J, stored1_J, stored2_J, mode1,
+ * mode2, event; numbers %.10g. The one writer of lms_history.csv (aems run) and of
+ * `aems lms --csv` (docs/lms-model.md). AEMS_EIO when fp reports a write error. */
+int aems_lms_history_write_csv(const aems_lms_result *r, FILE *fp, aems_error *err);
 
 #ifdef __cplusplus
 }

@@ -131,6 +131,8 @@ static void print_summary(const aems_lms_case *c, const aems_lms_result *r)
     }
 }
 
+/* The time history as CSV at path, atomically, by the LMS stage's one writer (the columns
+ * of lms_history.csv). */
 static int write_csv(const char *path, const aems_lms_result *r, aems_error *err)
 {
     aems_atomic_file *f;
@@ -138,15 +140,10 @@ static int write_csv(const char *path, const aems_lms_result *r, aems_error *err
     int rc = aems_atomic_open(path, &f, &fp, err);
     if (rc != AEMS_OK)
         return rc;
-    fprintf(fp, "t_s,x1_m,x2_m,v1_m_per_s,v2_m_per_s,a1_m_per_s2,a2_m_per_s2,F1_N,F2_N,ke_J,"
-                "W1_J,W2_J,U1_J,U2_J,mode1,mode2,is_event\n");
-    for (size_t i = 0; i < r->n_history; i++) {
-        const aems_lms_sample *p = &r->history[i];
-        fprintf(fp, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%s,%s,%d\n",
-                p->t_s, p->x1_m, p->x2_m, p->v1_m_per_s, p->v2_m_per_s, p->a1_m_per_s2,
-                p->a2_m_per_s2, p->f_N[0], p->f_N[1], p->ke_J, p->work_J[0], p->work_J[1],
-                p->stored_J[0], p->stored_J[1], aems_spring_mode_name(p->mode[0]),
-                aems_spring_mode_name(p->mode[1]), p->is_event);
+    rc = aems_lms_history_write_csv(r, fp, err);
+    if (rc != AEMS_OK) {
+        aems_atomic_abort(f);
+        return rc;
     }
     return aems_atomic_commit(f, err);
 }

@@ -83,7 +83,7 @@ int aems_cli_run(int argc, char **argv)
     aems_pipeline_files files;
     rc = aems_pipeline_write(&res, outdir, &files, &err);
     if (rc != AEMS_OK) {
-        if (strstr(err.message, AEMS_OUTSET_MIXED))
+        if (err.flags & AEMS_ERROR_OUTPUT_MIXED)
             fprintf(stderr, "aems run: %s\n", cli_error_text(&err));
         else
             fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", cli_error_text(&err),

@@ -3,6 +3,8 @@
 #include "aems/filter.h"
 
 #include <math.h>
+
+#include "aems/lms.h"
 #include <stdlib.h>
 
 #ifndef M_PI
@@ -173,4 +175,32 @@ double aems_clip_level(const double *y, size_t n, double dt_s, double duration_s
     }
     free(seg);
     return lo;
+}
+
+/* -a1/g, sample by sample. */
+void aems_decel_from_a1(const double *a1_m_per_s2, size_t n, double *decel_g)
+{
+    for (size_t k = 0; k < n; k++)
+        decel_g[k] = -a1_m_per_s2[k] / AEMS_G_M_PER_S2;
+}
+
+/* One place for the filtered deceleration's peak and clip (issue 11): the sweep used to turn
+ * a non-finite sample into 0 g and the pipeline to filter it as it was; here such a record
+ * has no measures, so a point whose run went wrong cannot pass rule 5 with a made-up peak. */
+void aems_decel_measures(const aems_cfc_coeffs *c, double *decel_g, size_t n, double dt_s,
+                         double clip_s, double *peak_g, double *clip_g)
+{
+    *peak_g = *clip_g = NAN;
+    for (size_t k = 0; k < n; k++)
+        if (!isfinite(decel_g[k]))
+            return;
+    if (n == 0)
+        return;
+    aems_cfc_pass(c, decel_g, decel_g, n, 0);
+    aems_cfc_pass(c, decel_g, decel_g, n, 1);
+    double peak = -INFINITY;
+    for (size_t k = 0; k < n; k++)
+        peak = fmax(peak, decel_g[k]);
+    *peak_g = peak;
+    *clip_g = aems_clip_level(decel_g, n, dt_s, clip_s);
 }

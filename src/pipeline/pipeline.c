@@ -123,8 +123,8 @@ int aems_pipeline_sweep_config(const aems_design *d, aems_sweep_config *cfg, aem
     cfg->rules.ke_end_max_rel = c->max_ke_end_frac;
     cfg->rules.cfc_peak_max_g = c->max_decel_filtered_g;
     cfg->cfc_class = c->cfc_hz;
-    cfg->cfc_dt_s = 1e-4;
-    cfg->clip_duration_s = 3e-3;
+    cfg->cfc_dt_s = AEMS_DECEL_DT_S;
+    cfg->clip_duration_s = AEMS_CLIP_DURATION_S;
     cfg->threads = d->sweep.threads;
     int rc = grid_of(&d->sweep.r, &cfg->r, err);
     if (!rc)
@@ -315,7 +315,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
     aems_lms_options o = run->lms_options;
     o.output_dt_s = run->output.history_dt_s;
     o.record_history = 1;
-    o.a1_dt_s = 1e-4; /* uniform a1 at 10 kHz for the CFC filter (spec: >= 10 kHz) */
+    o.a1_dt_s = AEMS_DECEL_DT_S; /* uniform a1 at 10 kHz for the CFC filter */
     aems_error serr;
     rc = aems_lms_simulate(&run->lms, &o, &r->lms, &serr);
     if (rc != AEMS_OK) {
@@ -331,22 +331,18 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         r->decel_cfc_g = malloc(r->lms.n_a1 * sizeof *r->decel_cfc_g);
         if (!r->decel_cfc_g)
             return aems_error_set(err, AEMS_ENOMEM, "CFC filter: out of memory");
-        for (size_t k = 0; k < r->lms.n_a1; k++)
-            r->decel_cfc_g[k] = -r->lms.a1_m_per_s2[k] / AEMS_G_M_PER_S2;
         r->n_decel_cfc = r->lms.n_a1;
-        rc = aems_cfc_filter(run->sweep.criteria.cfc_hz, r->decel_dt_s, r->decel_cfc_g,
-                             r->decel_cfc_g, r->n_decel_cfc, &serr);
+        aems_cfc_coeffs cfc;
+        rc = aems_cfc_coeffs_compute(run->sweep.criteria.cfc_hz, r->decel_dt_s, &cfc, &serr);
         if (rc != AEMS_OK) {
             stage_set(r, AEMS_STAGE_SIMULATE, AEMS_STAGE_FAILED, "CFC filter: %s", serr.message);
             if (err)
                 *err = serr;
             return rc;
         }
-        double peak = -INFINITY;
-        for (size_t k = 0; k < r->n_decel_cfc; k++)
-            peak = fmax(peak, r->decel_cfc_g[k]);
-        r->decel_cfc_peak_g = peak;
-        r->decel_clip3ms_g = aems_clip_level(r->decel_cfc_g, r->n_decel_cfc, r->decel_dt_s, 3e-3);
+        aems_decel_from_a1(r->lms.a1_m_per_s2, r->n_decel_cfc, r->decel_cfc_g);
+        aems_decel_measures(&cfc, r->decel_cfc_g, r->n_decel_cfc, r->decel_dt_s,
+                            AEMS_CLIP_DURATION_S, &r->decel_cfc_peak_g, &r->decel_clip3ms_g);
     }
     /* the occupant load criterion of the pulse (Euro NCAP TB 027, CFC 180) */
     rc = aems_pipeline_olc_of(&r->lms, run->lms.v0_m_per_s, AEMS_OLC_CFC_DEFAULT, &r->olc, err);

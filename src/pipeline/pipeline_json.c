@@ -1,7 +1,10 @@
 /* pipeline_json.c — summary.json (every input echoed and every headline number, with units
  * in the key names) and design.json (the column design and its matching), built with cJSON.
+ * The LMS tuning, metrics and solver objects are lms_json.h's, the same as in `aems lms
+ * --json` and the sweep JSON.
  * cJSON prints numbers with the shortest of %.15g/%.17g that round-trips: fixed, so that
  * re-running gives byte-identical files. */
+#include "aems/lms_json.h"
 #include "aems/version.h"
 #include "pipeline_internal.h"
 
@@ -129,63 +132,6 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
     return in;
 }
 
-static cJSON *tuning_json(const aems_lms_tuning *t)
-{
-    cJSON *o = cJSON_CreateObject();
-    add_num(o, "m1_kg", t->m1_kg);
-    add_num(o, "m2_kg", t->m2_kg);
-    add_num(o, "m_kg", t->m_kg);
-    add_num(o, "ke0_J", t->ke0_J);
-    add_num(o, "e_total_J", t->e_total_J);
-    for (int j = 0; j < 2; j++) {
-        char k[32];
-        const aems_spring_tuning *s = &t->spring[j];
-        snprintf(k, sizeof k, "e%d_J", j + 1);
-        add_num(o, k, s->e_J);
-        snprintf(k, sizeof k, "fs%d_N", j + 1);
-        add_num(o, k, s->fs_N);
-        snprintf(k, sizeof k, "fp%d_N", j + 1);
-        add_num(o, k, s->fp_N);
-        snprintf(k, sizeof k, "k%d_N_per_m", j + 1);
-        add_num(o, k, s->kp_N_per_m);
-        snprintf(k, sizeof k, "dp%d_m", j + 1);
-        add_num(o, k, s->dp_m);
-        snprintf(k, sizeof k, "ds%d_m", j + 1);
-        add_num(o, k, s->ds_m);
-    }
-    add_num(o, "fp2_over_fp1", t->fp2_over_fp1);
-    return o;
-}
-
-static cJSON *metrics_json(const aems_lms_metrics *m)
-{
-    cJSON *o = cJSON_CreateObject();
-    add_num(o, "x1_max_m", m->x1_max_m);
-    add_num(o, "d1_max_m", m->d_max_m[0]);
-    add_num(o, "d2_max_m", m->d_max_m[1]);
-    add_num(o, "peak_decel_g", m->peak_decel_g);
-    add_num(o, "t_peak_decel_s", m->t_peak_decel_s);
-    add_num(o, "t_yield1_s", m->t_yield_s[0]);
-    add_num(o, "t_yield2_s", m->t_yield_s[1]);
-    add_num(o, "t_full1_s", m->t_full_s[0]);
-    add_num(o, "t_full2_s", m->t_full_s[1]);
-    add_num(o, "t_v1_zero_s", m->t_v1_zero_s);
-    add_num(o, "ke_end_J", m->ke_end_J);
-    add_num(o, "work1_J", m->work_J[0]);
-    add_num(o, "work2_J", m->work_J[1]);
-    add_num(o, "stored1_J", m->stored_J[0]);
-    add_num(o, "stored2_J", m->stored_J[1]);
-    add_num(o, "absorbed1_J", m->absorbed_J[0]);
-    add_num(o, "absorbed2_J", m->absorbed_J[1]);
-    add_num(o, "impact_loss_J", m->impact_loss_J);
-    add_num(o, "impact_dv1_m_per_s", m->impact_dv1_m_per_s);
-    add_num(o, "energy_balance_rel", m->energy_balance_rel);
-    add_num(o, "engine_rebound_m", m->engine_rebound_m);
-    add_num(o, "olc_g", m->olc_g);
-    cJSON_AddStringToObject(o, "crash_mode", m->crash_mode == 2 ? "CM2" : "CM1");
-    return o;
-}
-
 /* design.json: the column design input and result, eq. 24 matching. */
 cJSON *aems_pipeline_design_json(const aems_pipeline_result *r)
 {
@@ -278,18 +224,20 @@ cJSON *aems_pipeline_summary_json(const aems_pipeline_result *r, const aems_pipe
             cJSON_AddItemToObject(o, "sweep", sw);
     }
     if (r->stage[AEMS_STAGE_TUNE].state == AEMS_STAGE_DONE)
-        cJSON_AddItemToObject(o, "tuning", tuning_json(&r->tuning));
+        cJSON_AddItemToObject(o, "tuning", aems_lms_tuning_json(&r->tuning));
     if (r->stage[AEMS_STAGE_SIMULATE].state == AEMS_STAGE_DONE) {
-        cJSON *mj = metrics_json(&r->lms.metrics);
-        add_num(mj, "peak_decel_cfc_g", r->decel_cfc_peak_g);
-        add_num(mj, "clip3ms_cfc_g", r->decel_clip3ms_g);
-        add_num(mj, "cfc_class", r->design.sweep.criteria.cfc_hz);
-        cJSON_AddItemToObject(o, "metrics", mj);
-        cJSON *s = cJSON_AddObjectToObject(o, "solver");
-        cJSON_AddNumberToObject(s, "steps", (double)r->lms.stats.steps);
-        cJSON_AddNumberToObject(s, "rhs_evals", (double)r->lms.stats.rhs_evals);
-        cJSON_AddNumberToObject(s, "root_evals", (double)r->lms.stats.root_evals);
-        cJSON_AddNumberToObject(s, "events", (double)r->lms.stats.events);
+        /* the one metrics object of aems lms --json and the sweep JSON, plus the CFC
+         * measures of this run (aems_decel_measures) */
+        cJSON *mj = aems_lms_metrics_json(&r->lms.metrics);
+        if (mj) {
+            add_num(mj, "peak_decel_cfc_g", r->decel_cfc_peak_g);
+            add_num(mj, "clip3ms_cfc_g", r->decel_clip3ms_g);
+            add_num(mj, "cfc_class", r->design.sweep.criteria.cfc_hz);
+            cJSON_AddItemToObject(o, "metrics", mj);
+        }
+        cJSON *sj = aems_lms_solver_json(&r->lms.stats, &r->design.lms_options);
+        if (sj)
+            cJSON_AddItemToObject(o, "solver", sj);
     }
     if (r->stage[AEMS_STAGE_COLUMNS].state == AEMS_STAGE_DONE)
         cJSON_AddItemToObject(o, "columns", aems_pipeline_design_json(r));

@@ -21,8 +21,8 @@ void aems_sweep_config_default(aems_sweep_config *c)
     aems_lms_options_default(&c->lms);
     c->lms.method = AEMS_SWEEP_METHOD;
     c->cfc_class = 60.0;
-    c->cfc_dt_s = 1e-4;
-    c->clip_duration_s = 3e-3;
+    c->cfc_dt_s = AEMS_DECEL_DT_S;
+    c->clip_duration_s = AEMS_CLIP_DURATION_S;
     c->olc_cfc_class = AEMS_OLC_CFC_DEFAULT;
     c->threads = 0;
     aems_crush_design_options_default(&c->crush); /* used only with crush_columns set */
@@ -138,10 +138,7 @@ static int filtered_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, a
         t->decel = d;
         t->cap = n;
     }
-    for (size_t k = 0; k < n; k++) {
-        double a = t->lms.a1_m_per_s2[k];
-        t->decel[k] = isfinite(a) ? -a / AEMS_G_M_PER_S2 : 0.0;
-    }
+    aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->decel);
     /* the OLC on its own filter class (rule 6), before the CFC 60 pass below */
     aems_olc_result olc;
     aems_error e;
@@ -150,13 +147,8 @@ static int filtered_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, a
     if (rc == AEMS_ENOMEM)
         return aems_error_set(err, rc, "%s", e.message);
     p->metrics.olc_g = rc == AEMS_OK ? olc.olc_g : NAN;
-    aems_cfc_pass(&x->cfc, t->decel, t->decel, n, 0);
-    aems_cfc_pass(&x->cfc, t->decel, t->decel, n, 1);
-    double peak = -INFINITY;
-    for (size_t k = 0; k < n; k++)
-        peak = fmax(peak, t->decel[k]);
-    p->cfc_peak_g = peak;
-    p->clip3ms_g = aems_clip_level(t->decel, n, x->cfg->cfc_dt_s, x->cfg->clip_duration_s);
+    aems_decel_measures(&x->cfc, t->decel, n, x->cfg->cfc_dt_s, x->cfg->clip_duration_s,
+                        &p->cfc_peak_g, &p->clip3ms_g);
     return AEMS_OK;
 }
 
@@ -286,7 +278,7 @@ static int check_config(const aems_sweep_config *cfg, aems_error *err)
         return aems_error_set(err, AEMS_EINVAL,
                               "sweep: OLC filter class %g: must be 180 (TB 027), 60 or 0 "
                               "(unfiltered)", cfg->olc_cfc_class);
-    if (cfg->cfc_dt_s > 1e-4 * (1.0 + 1e-12))
+    if (cfg->cfc_dt_s > AEMS_DECEL_DT_S * (1.0 + 1e-12))
         return aems_error_set(err, AEMS_EINVAL,
                               "sweep: CFC sampling interval %g s: J211 needs at least 10 kHz "
                               "(<= 1e-4 s)", cfg->cfc_dt_s);

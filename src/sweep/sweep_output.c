@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "aems/io.h"
+#include "aems/lms_json.h"
 
 /* Column names carry their unit (_m, _s, _J, _N, _g, _m_per_s; _rel = fraction of
  * 1/2 m V0^2; no suffix = dimensionless or a code). Keep in step with write_row. */
@@ -116,30 +117,28 @@ static int add_num(cJSON *o, const char *k, double v)
     return 1;
 }
 
-/* The headline numbers of one point (null when there is no such point). */
+/* The headline numbers of one point (null when there is no such point): the point's own
+ * values and its LMS metrics as the one metrics object (aems_lms_metrics_json, the same as in
+ * `aems lms --json` and summary.json). */
 static cJSON *point_json(const aems_sweep_result *res, long i)
 {
     if (i < 0)
         return cJSON_CreateNull();
     const aems_sweep_point *p = &res->points[i];
-    const aems_lms_metrics *m = &p->metrics;
     cJSON *o = cJSON_CreateObject();
     if (!o)
         return NULL;
     int ok = add_num(o, "index", (double)i) && add_num(o, "r", p->r) &&
              add_num(o, "gamma", p->gamma) && add_num(o, "rho", p->rho) &&
              add_num(o, "v0_m_per_s", p->v0_m_per_s) &&
-             add_num(o, "peak_decel_g", m->peak_decel_g) &&
              add_num(o, "cfc60_peak_g", p->cfc_peak_g) && add_num(o, "clip3ms_g", p->clip3ms_g) &&
-             add_num(o, "olc_g", m->olc_g) &&
-             add_num(o, "crash_mode", m->crash_mode) &&
-             add_num(o, "x1_max_m", m->x1_max_m) && add_num(o, "d1_max_m", m->d_max_m[0]) &&
-             add_num(o, "d2_max_m", m->d_max_m[1]) &&
              add_num(o, "impact_loss_rel", p->impact_loss_rel) &&
              add_num(o, "ke_end_rel", p->ke_end_rel) && add_num(o, "fp1_N", p->fp_N[0]) &&
              add_num(o, "fp2_N", p->fp_N[1]) &&
-             add_num(o, "t_yield1_s", m->t_yield_s[0]) && add_num(o, "t_full2_s", m->t_full_s[1]);
-    if (!ok) {
+             add_num(o, "crash_mode_r_plus_dr", p->crash_mode_dr);
+    cJSON *m = ok ? aems_lms_metrics_json(&p->metrics) : NULL;
+    if (!m || !cJSON_AddItemToObject(o, "metrics", m)) {
+        cJSON_Delete(m);
         cJSON_Delete(o);
         return NULL;
     }

@@ -16,6 +16,7 @@ static void clear_where(aems_error *err)
     err->subject_kind = AEMS_SUBJECT_NONE;
     err->subject[0] = '\0';
     err->field[0] = '\0';
+    err->flags = 0;
 }
 
 void aems_error_clear(aems_error *err)

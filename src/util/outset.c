@@ -38,6 +38,8 @@
 
 /* Fault injection for tests/test_io_faults.c: the rename that moves a file into place. */
 int (*aems_outset_renameat)(int, const char *, int, const char *) = renameat;
+/* The rename that puts a previous file back after a failed commit (tests inject failures). */
+int (*aems_outset_restoreat)(int, const char *, int, const char *) = renameat;
 
 struct aems_outset {
     char *outdir;  /* as given, without trailing slashes */
@@ -443,7 +445,7 @@ static size_t roll_back(commit_file *f, size_t upto, int ofd, int bfd, char *fai
     for (size_t i = upto; i-- > 0;) {
         int ok = 1;
         if (f[i].existed && (f[i].moved || !f[i].linked))
-            ok = renameat(bfd, f[i].name, ofd, f[i].name) == 0;
+            ok = aems_outset_restoreat(bfd, f[i].name, ofd, f[i].name) == 0;
         else if (!f[i].existed && f[i].moved)
             ok = unlinkat(ofd, f[i].name, 0) == 0;
         if (!ok) {
@@ -532,6 +534,8 @@ int aems_outset_commit(aems_outset *s, const char *last, aems_error *err)
                                     AEMS_OUTSET_MIXED " (%s): %s mixes this run's files and the "
                                     "previous ones", s->outdir, f[i].name, why, strerror(e),
                                     bad, failed, s->outdir);
+            if (bad && err)
+                err->flags |= AEMS_ERROR_OUTPUT_MIXED; /* the caller must not say "unchanged" */
             goto done;
         }
         f[i].moved = 1;
