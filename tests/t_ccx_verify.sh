@@ -25,9 +25,26 @@ fail() { echo "t_ccx_verify: FAIL: $*"; exit 1; }
 #    E A / l = 4.266e8 N/m, rho A l = 1.9534725 kg; the whole model m1 + m2 = 820 + 205 kg.
 "$AEMS" export --format calculix --layout single-column -o "$tmp/one" >/dev/null ||
   fail "aems export --format calculix --layout single-column failed"
-"$AEMS" verify "$tmp/one" >"$tmp/one.txt"; rc=$?
+"$AEMS" verify "$tmp/one" >"$tmp/one.txt" 2>"$tmp/one.err"; rc=$?
 cat "$tmp/one.txt"
 [ "$rc" -eq 0 ] || fail "aems verify on the single column exited $rc, want 0"
+# a progress line per ccx job on stderr (issue 14 item 10), ccx's scratch removed: only the
+# decks, JOB.dat and JOB.log stay
+[ "$(wc -l <"$tmp/one.err")" -eq 2 ] || fail "want 2 progress lines: $(cat "$tmp/one.err")"
+grep -q '^aems verify: \[1/2\] ccx ccx_axial_k1p \.\.\. [0-9.]* s$' "$tmp/one.err" || fail "progress 1/2"
+grep -q '^aems verify: \[2/2\] ccx ccx_mass \.\.\. [0-9.]* s$' "$tmp/one.err" || fail "progress 2/2"
+for f in ccx_axial_k1p.dat ccx_axial_k1p.log ccx_mass.dat ccx_mass.log; do
+  [ -s "$tmp/one/$f" ] || fail "$f removed"
+done
+for f in ccx_axial_k1p.frd ccx_axial_k1p.sta ccx_axial_k1p.cvg ccx_axial_k1p.12d ccx_mass.frd spooles.out; do
+  [ -e "$tmp/one/$f" ] && fail "ccx scratch $f left without --keep"
+done
+cp -r "$tmp/one" "$tmp/keep"
+"$AEMS" verify --keep --quiet "$tmp/keep" >/dev/null 2>"$tmp/keep.err" || fail "verify --keep"
+[ -s "$tmp/keep.err" ] && fail "--quiet printed: $(cat "$tmp/keep.err")"
+for f in ccx_axial_k1p.frd ccx_axial_k1p.sta ccx_mass.frd ccx_mass.sta; do
+  [ -s "$tmp/keep/$f" ] || fail "--keep: $f missing"
+done
 grep -q '^k1p  *1  *426\.600000  *426\.600000  *+0\.000%  *1\.95347[23]  *1\.953473  *+0\.000%  PASS$' \
   "$tmp/one.txt" || fail "the single column's k1p row is not 426.6 MN/m, 1.953473 kg, PASS"
 grep -q '^  total .* 1025\.000000 kg  *+0\.000%  PASS$' "$tmp/one.txt" ||
@@ -135,6 +152,14 @@ mkdir "$tmp/empty"
 "$AEMS" verify "$tmp/empty" 2>"$tmp/empty.txt"; rc=$?
 [ "$rc" -eq 2 ] || fail "no decks: exit $rc, want 2"
 grep -q 'aems export --format calculix' "$tmp/empty.txt" || fail "no hint how to write the decks"
+# a folder that does not exist, or a file: said so, exit 2
+"$AEMS" verify "$tmp/nope" 2>"$tmp/nope.txt"; rc=$?
+[ "$rc" -eq 2 ] || fail "missing folder: exit $rc, want 2"
+grep -q "^aems verify: $tmp/nope: no such folder (write the decks with 'aems run -o $tmp/nope'" "$tmp/nope.txt" \
+  || fail "missing folder message: $(cat "$tmp/nope.txt")"
+"$AEMS" verify "$tmp/one/ccx_verify.json" 2>"$tmp/file.txt"; rc=$?
+[ "$rc" -eq 2 ] || fail "a file as DIR: exit $rc, want 2"
+grep -q "ccx_verify.json: not a folder" "$tmp/file.txt" || fail "file message: $(cat "$tmp/file.txt")"
 # 6. ccx not on PATH: a clear message with the package to install, exit 3
 PATH=/nonexistent "$AEMS" verify "$tmp/one" 2>"$tmp/noccx.txt"; rc=$?
 [ "$rc" -eq 3 ] || fail "ccx missing: exit $rc, want 3"

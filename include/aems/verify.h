@@ -111,13 +111,28 @@ typedef struct aems_verify_report {
     int pass;                     /* every row passed */
 } aems_verify_report;
 
+/* Progress of the ccx jobs: called before job i (1-based) of n starts (seconds < 0) and
+ * after it ended (seconds: its wall time; accepted: 1 when ccx's run was accepted). */
+typedef void (*aems_verify_progress_fn)(const char *job, size_t i, size_t n, double seconds,
+                                        int accepted, void *user);
+
+/* The files ccx writes beside JOB.dat that aems does not read: removed after each job unless
+ * aems_verify_options.keep (JOB.dat and JOB.log stay). */
+#define AEMS_VERIFY_SCRATCH_EXT {".frd", ".sta", ".cvg", ".12d"}
+#define AEMS_VERIFY_SCRATCH_FILE "spooles.out"
+
 typedef struct aems_verify_options {
     const char *ccx;              /* ccx executable; NULL: search PATH */
     double tol;                   /* <= 0: the manifest's, else AEMS_VERIFY_TOL_DEFAULT */
+    /* --- additive fields (issue 14) --- */
+    int keep;                     /* 1: keep ccx's scratch files (JOB.frd for cgx, ...) */
+    aems_verify_progress_fn progress; /* NULL: silent */
+    void *progress_user;
 } aems_verify_options;
 
-/* Run every deck named by dir/ccx_verify.json and fill the report. Unusable input (no
- * manifest, malformed manifest, a deck it names missing) is AEMS_ENOTFOUND/AEMS_EPARSE;
+/* Run every deck named by dir/ccx_verify.json and fill the report. Unusable input (a dir
+ * that does not exist or is not a folder, no manifest, malformed manifest, a deck it names
+ * missing) is AEMS_ENOTFOUND/AEMS_EPARSE;
  * ccx missing is AEMS_ESOLVER with the install command (checked after the manifest); a
  * failure that says nothing about the model (a JOB.log that cannot be written, fork, memory)
  * is AEMS_EIO/AEMS_ENOMEM. A ccx run that is rejected (or whose .dat does not parse) or a

@@ -10,7 +10,7 @@
 #include "aems/verify.h"
 #include "cli.h"
 
-enum { OPT_TOLERANCE = 1, OPT_JSON };
+enum { OPT_TOLERANCE = 1, OPT_JSON, OPT_KEEP, OPT_QUIET };
 
 #define STR_(x) #x
 #define STR(x) STR_(x)
@@ -19,11 +19,15 @@ static const cli_option options[] = {
     {"tolerance", OPT_TOLERANCE, 0, "REL",
      "relative tolerance of every check (default " STR(AEMS_VERIFY_TOL_DEFAULT) " = 1 %)"},
     {"json", OPT_JSON, 0, NULL, "print the report as JSON instead of a table"},
+    {"keep", OPT_KEEP, 0, NULL,
+     "keep ccx's scratch files (JOB.frd for cgx, .sta, .cvg, .12d, spooles.out);\n"
+     "by default only the decks, JOB.dat and JOB.log stay"},
+    {"quiet", OPT_QUIET, 0, NULL, "no progress line per ccx job on stderr"},
     {0},
 };
 
 static const cli_command command = {
-    "verify", "DIR [--tolerance REL] [--json]",
+    "verify", "DIR [--tolerance REL] [--json] [--keep] [--quiet]",
     "  Runs CalculiX (ccx on PATH) on the decks named by DIR/" AEMS_VERIFY_MANIFEST " (written by\n"
     "  'aems export --format calculix -o DIR') and compares, per member, the FE axial\n"
     "  stiffness with n E A / l and the FE shell mass with n rho A l, and the FE total\n"
@@ -133,10 +137,22 @@ static cJSON *report_json(const char *dir, const aems_verify_report *r)
     return root;
 }
 
+/* One line per ccx job on stderr: "[2/5] ccx ccx_axial_k1ppp ... 1.2 s". */
+static void progress(const char *job, size_t i, size_t n, double seconds, int accepted,
+                     void *user)
+{
+    (void)user;
+    if (seconds < 0)
+        fprintf(stderr, "aems verify: [%zu/%zu] ccx %s ...", i, n, job);
+    else
+        fprintf(stderr, " %.1f s%s\n", seconds, accepted ? "" : " (run not accepted)");
+    fflush(stderr);
+}
+
 int aems_cli_verify(int argc, char **argv)
 {
     const char *dir = NULL;
-    int json = 0;
+    int json = 0, quiet = 0;
     aems_verify_options opt = {.ccx = NULL, .tol = 0.0};
     cli_args a;
     int early = cli_begin(&command, argc, argv, &a);
@@ -145,6 +161,10 @@ int aems_cli_verify(int argc, char **argv)
     for (int i = 0; i < a.n_opts; i++) {
         if (a.opt[i].key == OPT_JSON) {
             json = 1;
+        } else if (a.opt[i].key == OPT_KEEP) {
+            opt.keep = 1;
+        } else if (a.opt[i].key == OPT_QUIET) {
+            quiet = 1;
         } else if (a.opt[i].key == OPT_TOLERANCE) {
             if (cli_parse_double("--tolerance", a.opt[i].value, &opt.tol))
                 return AEMS_EXIT_INPUT;
@@ -161,6 +181,8 @@ int aems_cli_verify(int argc, char **argv)
         cli_usage(&command, stderr);
         return AEMS_EXIT_INPUT;
     }
+    if (!quiet)
+        opt.progress = progress;
     aems_verify_report r;
     aems_error err;
     aems_error_clear(&err);

@@ -65,7 +65,7 @@ static const cJSON *manifest_point(const cJSON *manifest, long id)
 static int task_calculix(const char *pdir, const aems_doe_task_options *opt, cJSON *st,
                          char *reason, size_t rsize)
 {
-    aems_verify_options vo = {opt ? opt->ccx : NULL, 0};
+    aems_verify_options vo = {.ccx = opt ? opt->ccx : NULL, .tol = 0};
     aems_verify_report rep;
     memset(&rep, 0, sizeof rep);
     aems_error e;

@@ -14,6 +14,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "file_read.h"
 
 typedef struct out_file {
     const char *name;
@@ -59,9 +63,52 @@ static int write_decks(const aems_pipeline_result *r, const char *staging, aems_
     return aems_pipeline_decks(r->mesh, staging, r->design.export_.formats, NULL, err);
 }
 
+/* The files the previous aems run into outdir wrote: the "files" list of its summary.json
+ * (format aems-summary), plain names only (no '/', not starting with '.'). Empty when there
+ * is no such manifest or it is not one aems wrote. */
+static void previous_files(const char *outdir, aems_pipeline_files *prev)
+{
+    prev->n = 0;
+    char p[4200], *text = NULL;
+    size_t len;
+    aems_read_info info;
+    snprintf(p, sizeof p, "%s/summary.json", outdir);
+    if (aems_file_read(p, 1u << 24, &text, &len, &info) != AEMS_READ_OK)
+        return;
+    cJSON *o = cJSON_ParseWithLength(text, len);
+    free(text);
+    const cJSON *fmt = cJSON_GetObjectItemCaseSensitive(o, "format");
+    const cJSON *fl = cJSON_GetObjectItemCaseSensitive(o, "files"), *e;
+    if (cJSON_IsString(fmt) && !strncmp(fmt->valuestring, "aems-summary", 12))
+        cJSON_ArrayForEach(e, fl) {
+            const char *s = cJSON_IsString(e) ? e->valuestring : "";
+            if (*s && *s != '.' && !strchr(s, '/') && strlen(s) < sizeof prev->name[0])
+                add_name(prev, s);
+        }
+    cJSON_Delete(o);
+}
+
+/* After a commit: remove each regular file the previous run listed and this one did not
+ * write (e.g. a mirrored layout's *_left / *_right decks); nothing else is ever touched. */
+static void remove_previous(const char *outdir, const aems_pipeline_files *prev,
+                            const aems_pipeline_files *now)
+{
+    for (size_t i = 0; i < prev->n; i++) {
+        size_t k = 0;
+        while (k < now->n && strcmp(now->name[k], prev->name[i]))
+            k++;
+        char p[4200];
+        struct stat st;
+        snprintf(p, sizeof p, "%s/%s", outdir, prev->name[i]);
+        if (k == now->n && lstat(p, &st) == 0 && S_ISREG(st.st_mode))
+            (void)unlink(p);
+    }
+}
+
 int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
                         aems_pipeline_files *files, aems_error *err)
 {
+    aems_pipeline_files prev;
     aems_pipeline_files local;
     if (!files)
         files = &local;
@@ -159,9 +206,12 @@ int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
         goto fail;
     add_name(files, "summary.json");
 
-    /* 3. commit the set, summary.json last */
+    /* 3. commit the set, summary.json last; then the previous run's files this one lacks */
+    previous_files(outdir, &prev);
     rc = aems_outset_commit(set, "summary.json", err);
     set = NULL;
+    if (rc == AEMS_OK)
+        remove_previous(outdir, &prev, files);
 fail:
     aems_outset_abort_named(set, err);
     for (size_t i = 0; i < n_out; i++)

@@ -11,6 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
 #include "file_read.h"
 
 /* The manifest is small: a bigger file is not one (and /dev/zero is not read forever). */
@@ -80,7 +84,32 @@ typedef struct verify_ctx {
     const char *dir;
     job_cache *jobs;
     size_t n_jobs, cap_jobs;
+    size_t total_jobs;            /* distinct jobs the manifest names (for the progress) */
+    const aems_verify_options *opt;
 } verify_ctx;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Remove the files ccx wrote for job that aems does not read (unless the caller keeps
+ * them); a file that is not there is fine. */
+static void remove_scratch(const verify_ctx *c, const char *job)
+{
+    if (c->opt && c->opt->keep)
+        return;
+    static const char *const ext[] = AEMS_VERIFY_SCRATCH_EXT;
+    char p[4200];
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++) {
+        snprintf(p, sizeof p, "%s/%s%s", c->dir, job, ext[i]);
+        (void)unlink(p);
+    }
+    snprintf(p, sizeof p, "%s/%s", c->dir, AEMS_VERIFY_SCRATCH_FILE);
+    (void)unlink(p);
+}
 
 static const job_cache *run_job(verify_ctx *c, const char *job)
 {
@@ -100,8 +129,17 @@ static const job_cache *run_job(verify_ctx *c, const char *job)
     snprintf(j->job, sizeof j->job, "%s", job);
     aems_error e;
     aems_error_clear(&e);
+    const aems_verify_options *o = c->opt;
+    size_t total = c->total_jobs > c->n_jobs ? c->total_jobs : c->n_jobs;
+    if (o && o->progress)
+        o->progress(job, c->n_jobs, total, -1.0, 0, o->progress_user);
+    double t0 = now_s();
     j->rc = aems_ccx_run(c->ccx, c->dir, job, &j->dat, &e);
     snprintf(j->msg, sizeof j->msg, "%s", e.message);
+    if (j->rc != AEMS_ENOTFOUND)
+        remove_scratch(c, job);
+    if (o && o->progress)
+        o->progress(job, c->n_jobs, total, now_s() - t0, j->rc == AEMS_OK, o->progress_user);
     return j;
 }
 
@@ -325,9 +363,49 @@ static int verify_mass(verify_ctx *c, const cJSON *jm, const char *path, double 
     return AEMS_OK;
 }
 
+/* The distinct job names of the manifest's member runs and mass deck. */
+static size_t count_jobs(const cJSON *members, const cJSON *mass)
+{
+    const char *seen[256];
+    size_t n = 0, extra = 0;
+    const cJSON *m, *r;
+    cJSON_ArrayForEach(m, members) {
+        cJSON_ArrayForEach(r, cJSON_GetObjectItemCaseSensitive(m, "runs")) {
+            const cJSON *j = cJSON_GetObjectItemCaseSensitive(r, "job");
+            if (!cJSON_IsString(j))
+                continue;
+            size_t k = 0;
+            while (k < n && strcmp(seen[k], j->valuestring))
+                k++;
+            if (k == n && n < sizeof seen / sizeof seen[0])
+                seen[n++] = j->valuestring;
+            else if (k == n)
+                extra++;
+        }
+    }
+    const cJSON *j = mass ? cJSON_GetObjectItemCaseSensitive(mass, "job") : NULL;
+    if (cJSON_IsString(j)) {
+        size_t k = 0;
+        while (k < n && strcmp(seen[k], j->valuestring))
+            k++;
+        extra += k == n;
+    }
+    return n + extra;
+}
+
 /* Where the manifest is: DIR/ccx_verify.json, else DIR/calculix/ccx_verify.json. */
 static int locate(const char *dir, char *sub, size_t size, char **text, aems_error *err)
 {
+    struct stat st;
+    if (stat(dir, &st) != 0 && errno == ENOENT)
+        return aems_error_set(err, AEMS_ENOTFOUND,
+                              "%s: no such folder (write the decks with 'aems run -o %s' or "
+                              "'aems export --format calculix -o %s')", dir, dir, dir);
+    if (stat(dir, &st) != 0)
+        return aems_error_set(err, AEMS_ENOTFOUND, "%s: %s", dir, strerror(errno));
+    if (!S_ISDIR(st.st_mode))
+        return aems_error_set(err, AEMS_ENOTFOUND, "%s: not a folder (aems verify takes the "
+                              "folder the decks were written to)", dir);
     char path[4096];
     snprintf(path, sizeof path, "%s/%s", dir, AEMS_VERIFY_MANIFEST);
     int rc = slurp(path, text, err);
@@ -403,7 +481,8 @@ int aems_verify_dir(const char *dir, const aems_verify_options *opt, aems_verify
         cJSON_Delete(root);
         return aems_error_set(err, AEMS_ENOMEM, "verify: out of memory");
     }
-    verify_ctx c = {.ccx = ccx, .dir = sub};
+    verify_ctx c = {.ccx = ccx, .dir = sub, .opt = opt,
+                    .total_jobs = count_jobs(members, mass)};
     out->pass = 1;
     for (int i = 0; i < nm && rc == AEMS_OK; i++) {
         rc = verify_member(&c, cJSON_GetArrayItem(members, i), mpath, (size_t)i, tol,
