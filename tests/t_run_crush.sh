@@ -63,4 +63,37 @@ done
 [ $? -eq 2 ] || fail "run --tuning bogus exit"
 grep -q -- "--tuning: 'bogus' is not a tuning: paper or crush" "$tmp/err" || fail "bogus message"
 [ ! -e "$tmp/bad" ] || fail "run --tuning bogus created its folder"
+# <crush><verdict>: the crush check counts in the verdict (exit 1, report written) only when
+# the design file asks; region 1's tubes give 78.67 kN at the run's closing speeds, 17.6 %
+# above F̄s,1 = 66.91 kN
+sed 's#</aems-design>#<crush><verdict>force</verdict></crush></aems-design>#' \
+  examples/paper-validation.xml >"$tmp/force.xml"
+"$AEMS" run "$tmp/force.xml" -o "$tmp/force" >"$tmp/out" 2>&1
+rc=$?; [ "$rc" -eq 1 ] || fail "run force.xml exit $rc (crush check counts: 1)"
+grep -q "verdict: FAIL: crush check: region 1's tubes give Σ n Pm,dyn = 78.67 kN, 17.6 % above F̄s,1 = 66.91 kN (tolerance 10 %)" "$tmp/out" \
+  || fail "run force.xml verdict line"
+[ -s "$tmp/force/report.html" ] || fail "run force.xml wrote no report"
+for f in lms_history.csv aems_crash.k; do
+  cmp -s "$tmp/def/$f" "$tmp/force/$f" || fail "$f differs when the crush check counts"
+done
+"$AEMS" design "$tmp/force.xml" >/dev/null 2>"$tmp/err"
+rc=$?; [ "$rc" -eq 1 ] || fail "design force.xml exit $rc"
+grep -q "aems design: verdict FAIL: crush check: region 1" "$tmp/err" || fail "design force.xml message"
+sed 's#</aems-design>#<crush><verdict>force</verdict><tolerance unit="%">20</tolerance></crush></aems-design>#' \
+  examples/paper-validation.xml >"$tmp/tol.xml"
+"$AEMS" run "$tmp/tol.xml" -o "$tmp/tol" >/dev/null 2>&1 || fail "run tol.xml exit $? (20 %: passes)"
+"$PY" - "$tmp/tol/summary.json" <<'EOF3' || fail "tol.xml summary"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["verdict"]["pass"] is True
+assert s["inputs"]["crush"] == {"verdict": "force", "tolerance": 0.2, "rate_d_per_s": 6844,
+                                "rate_q": 3.91}, s["inputs"]["crush"]
+assert s["columns"]["crush"]["tolerance"] == 0.2
+EOF3
+sed 's#</aems-design>#<crush><verdict>all</verdict><tolerance unit="%">20</tolerance></crush></aems-design>#' \
+  examples/paper-validation.xml >"$tmp/all.xml"
+"$AEMS" run "$tmp/all.xml" -o "$tmp/all" >"$tmp/out" 2>&1
+rc=$?; [ "$rc" -eq 1 ] || fail "run all.xml exit $rc (the usable stroke counts: 1)"
+grep -q "verdict: FAIL: crush check: region 1: Lc1 = 350.0 mm exceeds the tubes' usable stroke 255.5 mm" "$tmp/out" \
+  || fail "run all.xml verdict line"
 exit 0

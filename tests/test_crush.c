@@ -460,6 +460,178 @@ static void test_design_file_tuning(void **state)
     free(x);
 }
 
+/* The global-bending screen (crush.h, docs/crush-model.md "Global bending"), against hand
+ * values: the paper's k2p tube (90 x 150 x 1.0 mm, 750 mm, Sy 180 MPa, E 210 GPa, ν 0.3):
+ * σcr = 4π²E/(12(1 − ν²)) (1/149)² = 34.197 MPa, σf = √(σcr σy) = 78.456 MPa, A = 476 mm²,
+ * P_fold = 37.345 kN; weak-axis ε = 38.558 mm, λ = 19.451, Euler 2607.5 kN: folds
+ * (l_cr = ε π √(E/σf) = 6.267 m). A thick 30 x 30 x 3 mm tube 2 m long: σcr ≥ σy, so
+ * σf = σy, P_fold = 58.32 kN, λ = 180.33, Euler 20.649 kN: bends (l_cr 1.190 m). */
+static void test_bending_screen(void **state)
+{
+    (void)state;
+    aems_member_input m = {.b_m = 0.09, .h_m = 0.15, .l_m = 0.75, .c_end = 1.0, .eta = 1.0,
+                           .count = 1};
+    aems_material mat = {.sy_Pa = 180e6, .su_Pa = 300e6, .e_Pa = 210e9, .nu = 0.3};
+    aems_crush_bending b;
+    aems_error err;
+    assert_int_equal(aems_crush_bending_screen(&m, &mat, 1.0e-3, &b, &err), AEMS_OK);
+    assert_rel(b.plate_buckling_Pa, 34.19667305730982e6, 1e-12);
+    assert_rel(b.fold_stress_Pa, 78.4563646259229e6, 1e-12);
+    assert_rel(b.p_fold_N, 37345.22956193936, 1e-12);
+    assert_rel(b.slenderness, 19.45121292186153, 1e-12);
+    assert_rel(b.p_global_N, 2607549.833687078, 1e-12);
+    assert_rel(b.ratio, 69.82283585544162, 1e-12);
+    assert_rel(b.critical_length_m, 6.267004481304119, 1e-12);
+    assert_false(b.bending_likely);
+    aems_member_input thick = {.b_m = 0.03, .h_m = 0.03, .l_m = 2.0, .c_end = 1.0,
+                               .eta = 1.0, .count = 1};
+    assert_int_equal(aems_crush_bending_screen(&thick, &mat, 3e-3, &b, &err), AEMS_OK);
+    assert_true(b.fold_stress_Pa == 180e6); /* σcr 9.37 GPa ≥ σy */
+    assert_rel(b.p_fold_N, 58320.0, 1e-12);
+    assert_rel(b.slenderness, 180.33392693348648, 1e-12);
+    assert_rel(b.p_global_N, 20649.48241609118, 1e-12);
+    assert_rel(b.critical_length_m, 1.1900790862612125, 1e-12);
+    assert_true(b.bending_likely);
+    /* exactly at l_cr the two loads are equal: not flagged just below, flagged just above */
+    thick.l_m = 1.19;
+    assert_int_equal(aems_crush_bending_screen(&thick, &mat, 3e-3, &b, NULL), AEMS_OK);
+    assert_false(b.bending_likely);
+    thick.l_m = 1.1901;
+    assert_int_equal(aems_crush_bending_screen(&thick, &mat, 3e-3, &b, NULL), AEMS_OK);
+    assert_true(b.bending_likely);
+    /* bad input names the field */
+    mat.nu = 0.5;
+    assert_int_equal(aems_crush_bending_screen(&m, &mat, 1e-3, &b, &err), AEMS_EINVAL);
+    assert_contains(err.message, "nu: 0.5");
+    mat.nu = 0.3;
+    assert_int_equal(aems_crush_bending_screen(&m, &mat, 0.045, &b, &err), AEMS_EINVAL);
+    assert_contains(err.message, "t: 0.045 m must be below min(b, h)/2");
+    m.l_m = NAN;
+    assert_int_equal(aems_crush_bending_screen(&m, &mat, 1e-3, &b, &err), AEMS_EINVAL);
+    assert_contains(err.message, "l: nan");
+}
+
+/* examples/paper-validation.xml with `crush` (a <crush> element) before </aems-design>. */
+static char *example_crush(const char *crush)
+{
+    char *x = example_with("<springs>");
+    char *at = strstr(x, "</aems-design>");
+    assert_non_null(at);
+    size_t len = strlen(x) + strlen(crush) + 1;
+    char *out = malloc(len);
+    assert_non_null(out);
+    snprintf(out, len, "%.*s%s%s", (int)(at - x), x, crush, at);
+    free(x);
+    return out;
+}
+
+/* The Table 4/5 case's crush check with design d's <crush> settings. */
+static void table5_check(const aems_design *d, aems_crush_design_check *k)
+{
+    aems_lms_case c;
+    aems_lms_case_validation(&c);
+    aems_lms_tuning t;
+    assert_int_equal(aems_lms_tune(&c, &t, NULL), AEMS_OK);
+    static aems_column_input ci;
+    static aems_column_result cr;
+    aems_column_input_table5(&ci);
+    ci.fp_N[0] = t.spring[0].fp_N;
+    ci.fp_N[1] = t.spring[1].fp_N;
+    assert_int_equal(aems_column_design(&ci, &cr, NULL), AEMS_OK);
+    const double v[2] = {10.0, 10.0};
+    aems_error err;
+    if (aems_pipeline_crush_check(d, &ci, &cr, &c, &t, v, k, &err) != AEMS_OK)
+        fail_msg("%s", err.message);
+}
+
+/* <crush> of the design file: the defaults (warn, 10 %, D 6844 1/s, q 3.91) when absent;
+ * D and q read and used by the dynamic mean force (hand value: k1p 90 x 150 x 1.5 mm, σu
+ * 300 MPa, V 10 m/s: Pm = 52.22 (σu t²/4)(120/1.5)^(1/3) = 37.970 kN, ε̇ = 0.33 V/C =
+ * 27.5 1/s, with D 40.4 1/s and q 5: 1 + (27.5/40.4)^(1/5) = 1.925956, Pm,dyn = 73.129 kN);
+ * the verdict switch and the tolerance. */
+static void test_design_crush_settings(void **state)
+{
+    (void)state;
+    static aems_design d;
+    static aems_design_diags g;
+    static aems_crush_design_check k;
+    aems_error e, v;
+    char *x = example_crush("");
+    assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e), AEMS_OK);
+    free(x);
+    assert_int_equal(d.crush.verdict, AEMS_CRUSH_VERDICT_WARN);
+    assert_true(d.crush.tolerance == 0.10);
+    assert_true(d.crush.rate_d_per_s == 6844.0);
+    assert_true(d.crush.rate_q == 3.91);
+    static aems_design builtin;
+    aems_design_default(&builtin);
+    assert_true(builtin.crush.rate_d_per_s == 6844.0 && builtin.crush.tolerance == 0.10);
+    table5_check(&d, &k);
+    assert_abs(k.region[0].sum_pm_dynamic_N / 1e3, 79.79, 0.005); /* as with the defaults */
+    assert_int_equal(aems_pipeline_crush_verdict(&d, &k, &v), AEMS_OK); /* warn: never fails */
+
+    x = example_crush("<crush><verdict>force</verdict><rate-d unit=\"1/s\">40.4</rate-d>"
+                      "<rate-q>5</rate-q></crush>");
+    assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e), AEMS_OK);
+    free(x);
+    assert_int_equal(d.crush.verdict, AEMS_CRUSH_VERDICT_FORCE);
+    assert_true(d.crush.rate_d_per_s == 40.4 && d.crush.rate_q == 5.0);
+    table5_check(&d, &k);
+    assert_rel(k.members[0].crush.pm_static_N, 37970.29558579442, 1e-12);
+    assert_rel(k.members[0].crush.rate_factor, 1.9259558199985012, 1e-12);
+    assert_rel(k.members[0].crush.pm_dynamic_N, 73129.11177052416, 1e-12);
+
+    /* force: region 1 misses F̄s,1 by 19.2 % > 10 % with the A&J constants */
+    x = example_crush("<crush><verdict>force</verdict></crush>");
+    assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e), AEMS_OK);
+    free(x);
+    table5_check(&d, &k);
+    assert_int_equal(aems_pipeline_crush_verdict(&d, &k, &v), AEMS_EDESIGN);
+    assert_contains(v.message, "crush check: region 1's tubes give Σ n Pm,dyn = 79.79 kN, "
+                               "19.2 % above F̄s,1 = 66.91 kN (tolerance 10 %)");
+    /* a 25 % tolerance passes the force check; `all` then fails on the stroke */
+    x = example_crush("<crush><verdict>force</verdict><tolerance unit=\"%\">25</tolerance>"
+                      "</crush>");
+    assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e), AEMS_OK);
+    free(x);
+    assert_true(d.crush.tolerance == 0.25);
+    table5_check(&d, &k);
+    assert_true(k.region[0].force_ok && k.region[1].force_ok);
+    assert_int_equal(aems_pipeline_crush_verdict(&d, &k, &v), AEMS_OK);
+    d.crush.verdict = AEMS_CRUSH_VERDICT_ALL;
+    assert_int_equal(aems_pipeline_crush_verdict(&d, &k, &v), AEMS_EDESIGN);
+    assert_contains(v.message, "region 1: Lc1 = 350.0 mm exceeds the tubes' usable stroke 255.5");
+}
+
+/* Bad <crush> values: one FILE:LINE: error: each, naming the element. */
+static void test_design_crush_bad(void **state)
+{
+    (void)state;
+    static aems_design d;
+    static aems_design_diags g;
+    aems_error e;
+    const struct {
+        const char *xml, *msg;
+    } bad[] = {
+        {"<crush><verdict>count</verdict></crush>", "Element 'verdict'"},
+        {"<crush><tolerance unit=\"%\">0</tolerance></crush>", "element 'tolerance': 0 % must be > 0"},
+        {"<crush><rate-d>6844</rate-d></crush>", "attribute 'unit'"},
+        {"<crush><rate-d unit=\"Hz\">6844</rate-d></crush>", "'Hz'"},
+        {"<crush><rate-d unit=\"1/s\">-1</rate-d></crush>", "element 'rate-d': -1 1/s must be > 0"},
+        {"<crush><rate-q>0</rate-q></crush>", "element 'rate-q': 0 must be > 0"},
+        {"<crush><rate-q>NaN</rate-q></crush>", "Element 'rate-q'"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *x = example_crush(bad[i].xml);
+        assert_int_equal(aems_design_load_memory("t.xml", x, strlen(x), &d, &g, &e),
+                         AEMS_EPARSE);
+        assert_contains(e.message, bad[i].msg);
+        assert_true(e.line > 1);
+        assert_int_equal(g.n, 1);
+        free(x);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -470,6 +642,9 @@ int main(void)
         cmocka_unit_test(test_crush_tuning_identity),
         cmocka_unit_test(test_crush_tuning_impossible),
         cmocka_unit_test(test_design_file_tuning),
+        cmocka_unit_test(test_bending_screen),
+        cmocka_unit_test(test_design_crush_settings),
+        cmocka_unit_test(test_design_crush_bad),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -40,6 +40,9 @@ static void test_factors(void **state)
     assert_true(v == 0.05);
     assert_int_equal(aems_unit_to_si(AEMS_DIM_RATIO, NULL, 0.25, &v), 0);
     assert_true(v == 0.25);
+    assert_int_equal(aems_unit_to_si(AEMS_DIM_RATE, "1/ms", 6.844, &v), 0);
+    assert_true(v == 6844.0);
+    assert_int_equal(aems_unit_to_si(AEMS_DIM_RATE, NULL, 6844.0, &v), -1);
     assert_int_equal(aems_unit_to_si(AEMS_DIM_TIME, "ms", 0.1, &v), 0);
     assert_true(v == 1e-4);
     /* unknown or dimension-crossing units are refused */
@@ -57,7 +60,8 @@ static void test_schema_matches_table(void **state)
         {"lengthUnit", AEMS_DIM_LENGTH}, {"massUnit", AEMS_DIM_MASS},
         {"speedUnit", AEMS_DIM_SPEED}, {"timeUnit", AEMS_DIM_TIME},
         {"stressUnit", AEMS_DIM_STRESS}, {"densityUnit", AEMS_DIM_DENSITY},
-        {"accelerationUnit", AEMS_DIM_ACCEL}, {"ratioUnit", AEMS_DIM_RATIO}};
+        {"accelerationUnit", AEMS_DIM_ACCEL}, {"ratioUnit", AEMS_DIM_RATIO},
+        {"rateUnit", AEMS_DIM_RATE}};
     const aems_embedded_file *f = aems_embedded_find("schema/aems-design.xsd");
     assert_non_null(f);
     xmlDocPtr doc = xmlReadMemory((const char *)f->data, (int)f->size, "xsd", NULL, XML_PARSE_NONET);
@@ -68,7 +72,7 @@ static void test_schema_matches_table(void **state)
             continue;
         xmlChar *name = xmlGetProp(t, (const xmlChar *)"name");
         int k = -1;
-        for (int i = 0; i < 8; i++)
+        for (int i = 0; i < (int)(sizeof map / sizeof map[0]); i++)
             if (name && !strcmp((const char *)name, map[i].type))
                 k = i;
         xmlFree(name);
@@ -90,7 +94,7 @@ static void test_schema_matches_table(void **state)
         assert_int_equal(n, aems_dim_units(map[k].dim, names, 32));
     }
     xmlFreeDoc(doc);
-    assert_int_equal(seen, 8);
+    assert_int_equal(seen, (int)(sizeof map / sizeof map[0]));
 }
 
 int main(void)

@@ -141,7 +141,55 @@ int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
 int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt,
                        double v_m_per_s, aems_crush_result *out, aems_error *err);
 
+/* ---- progressive folding or global bending (spec §3): a screening ---- */
+
+/* Whether the column buckles globally before its first fold forms. A necessary condition
+ * for progressive folding, not a sufficient one: A&J 1984 saw asymmetric modes tilt short
+ * columns into global bending after some folds, and their 1997 critical length (Int. J.
+ * Impact Eng. 19(5-6) 415-437, for dynamic loads much shorter) is not implemented: the
+ * member crush tests settle it (docs/crush-model.md "Global bending").
+ *
+ *   plate buckling of the widest wall  σcr = 4π²E/(12(1 − ν²)) (t/w)², w = max(b, h) − t
+ *     (long plate, simply supported edges, k = 4: Timoshenko & Gere, Theory of Elastic
+ *     Stability, 2nd ed. 1961, §9.2)
+ *   first-fold (crippling) stress      σf = √(σcr σy) if σcr < σy, else σy
+ *     (von Kármán, Sechler & Donnell 1932 effective width b_e/b = √(σcr/σy))
+ *   global (Euler) buckling            σE = C π² E/λ² (paper eq. 21), λ = l/ε, weak axis,
+ *     exact section (Johnson's parabola, eq. 16, is not used: it lies below the squash load
+ *     at any length and would flag every thick wall, whose first fold forms past yield)
+ *   global bending likely              σE < σf (the same A: P_global < P_fold)
+ *   critical length                    l_cr = ε π √(C E/σf) */
+typedef struct aems_crush_bending {
+    double plate_buckling_Pa; /* σcr */
+    double fold_stress_Pa;    /* σf */
+    double p_fold_N;          /* A σf: the load that forms the first fold */
+    double slenderness;       /* λ = l/ε (weak axis) */
+    double p_global_N;        /* A σE: the load that buckles the column globally */
+    double ratio;             /* p_global / p_fold (< 1: global bending first) */
+    double critical_length_m; /* the l at which p_global = p_fold */
+    int bending_likely;       /* ratio < 1 */
+} aems_crush_bending;
+
+/* The screening for member m (b, h, l, C) of material mat (σy, E, ν) at wall t.
+ * AEMS_EINVAL naming the field when b, h, l, t, C, σy, E are not finite and > 0, t ≥
+ * min(b, h)/2 or ν outside [0, 0.5). */
+int aems_crush_bending_screen(const aems_member_input *m, const aems_material *mat, double t_m,
+                              aems_crush_bending *out, aems_error *err);
+
 /* ---- the crush model of a column design (issue 13 item 3, spec §2) ---- */
+
+/* What of the crush check counts in a design's verdict (<crush><verdict> of the design
+ * file). The default: none, the check only warns (the verdict stays eq. 24's). */
+typedef enum aems_crush_verdict {
+    AEMS_CRUSH_VERDICT_WARN = 0,  /* "warn": warnings only */
+    AEMS_CRUSH_VERDICT_FORCE = 1, /* "force": a region whose tubes miss F̄s,j fails */
+    AEMS_CRUSH_VERDICT_ALL = 2    /* "all": also Lc_j beyond the usable stroke, and a member
+                                     that would bend globally before it folds */
+} aems_crush_verdict;
+
+/* "warn", "force", "all"; parse returns AEMS_OK or AEMS_EINVAL. */
+const char *aems_crush_verdict_name(int v);
+int aems_crush_verdict_parse(const char *s, aems_crush_verdict *out);
 
 /* Material and law settings of the crush model for a whole design. */
 typedef struct aems_crush_design_options {
@@ -164,6 +212,7 @@ typedef struct aems_crush_member_check {
     double pcr_N;              /* P̄cr at t_snapped (eq. 17) */
     aems_crush_result crush;   /* at the region's closing speed */
     double pcr_over_pm;        /* P̄cr / Pm,dyn: the member's own s */
+    aems_crush_bending bending; /* global bending before the first fold? (spec §3) */
 } aems_crush_member_check;
 
 /* One region: what its tubes deliver against its LMS spring. */
@@ -190,6 +239,7 @@ typedef struct aems_crush_design_check {
     aems_crush_member_check members[AEMS_COLUMN_MAX_MEMBERS];
     aems_crush_region_check region[2];
     int any_extrapolated;         /* a member's C/t outside the tested 7..32 */
+    int any_bending;              /* a member's bending screen flags global bending */
     int n_warnings;
     char warnings[AEMS_CRUSH_MAX_WARNINGS][256]; /* one line each, no newline */
 } aems_crush_design_check;
@@ -202,6 +252,12 @@ int aems_crush_check_design(const aems_column_input *ci, const aems_column_resul
                             const aems_lms_case *c, const aems_lms_tuning *t,
                             const double v_m_per_s[2], const aems_crush_design_options *o,
                             aems_crush_design_check *out, aems_error *err);
+
+/* The crush check as part of the verdict: AEMS_OK when nothing that `counts` makes count
+ * fails (always with AEMS_CRUSH_VERDICT_WARN); AEMS_EDESIGN with a message naming the first
+ * failing region or member otherwise (verdict nullable). */
+int aems_crush_check_verdict(const aems_crush_design_check *c, aems_crush_verdict counts,
+                             aems_error *verdict);
 
 /* ---- the "crush" tuning (spec §2): LMS springs that are their tubes' envelopes ---- */
 

@@ -132,6 +132,16 @@ typedef struct aems_design_output {
     double history_dt_s;           /* interval of lms_history.csv (default 1e-4 s) */
 } aems_design_output;
 
+/* The crush model's settings (issue 13, docs/crush-model.md): <crush> of the design file. */
+typedef struct aems_design_crush {
+    int verdict;                   /* aems_crush_verdict of aems/crush.h: 0 warn (default),
+                                      1 force, 2 all */
+    double tolerance;              /* a region whose Σ n Pm,dyn misses F̄s,j by more fails the
+                                      force check (default 0.10) */
+    double rate_d_per_s;           /* Cowper–Symonds D of the mean-force law (default 6844) */
+    double rate_q;                 /* q (default 3.91): A&J 1986's fit to σu of mild steel */
+} aems_design_crush;
+
 /* A whole design. Plain data, no pointers: copy it freely. */
 typedef struct aems_design {
     char title[AEMS_DESIGN_TEXT_MAX];
@@ -145,6 +155,7 @@ typedef struct aems_design {
     aems_design_output output;
     /* --- additive fields (issue 13) --- */
     int spring_tuning;             /* aems_design_tuning: <springs tuning="paper|crush"> */
+    aems_design_crush crush;       /* <crush>: the crush check and its rate law */
 } aems_design;
 
 /* How the LMS springs are tuned (docs/crush-model.md). */

@@ -230,13 +230,21 @@ int aems_pipeline_verify(const char *dir, const aems_verify_options *o, aems_ver
 int aems_pipeline_crush(const aems_crush_member *m, const aems_crush_options *o, double v,
                         aems_crush_result *r, aems_error *err);
 
-/* The crush model of a sized column design against the LMS springs (default options: auto
- * mode, flow ultimate, A&J's rate constants, 10 % tolerance); v: each region's closing
- * speed. */
-int aems_pipeline_crush_check(const aems_column_input *in, const aems_column_result *cr,
-                              const aems_lms_case *c, const aems_lms_tuning *t,
-                              const double v_m_per_s[2], aems_crush_design_check *out,
-                              aems_error *err);
+/* The crush model's settings of design d (<crush>: tolerance, rate constants D and q; auto
+ * mode, flow ultimate). */
+void aems_pipeline_crush_options(const aems_design *d, aems_crush_design_options *o);
+
+/* The crush model of a sized column design against the LMS springs, with the settings of
+ * design d (aems_pipeline_crush_options); v: each region's closing speed. */
+int aems_pipeline_crush_check(const aems_design *d, const aems_column_input *in,
+                              const aems_column_result *cr, const aems_lms_case *c,
+                              const aems_lms_tuning *t, const double v_m_per_s[2],
+                              aems_crush_design_check *out, aems_error *err);
+
+/* The crush check as part of design d's verdict (<crush><verdict>): AEMS_OK, or
+ * AEMS_EDESIGN with the reason in verdict (nullable). */
+int aems_pipeline_crush_verdict(const aems_design *d, const aems_crush_design_check *c,
+                                aems_error *verdict);
 
 /* The crush tuning of case c with the columns in (springs that are their tubes'
  * envelopes); the design d gives the LMS options (rtol, method). AEMS_EINVAL for a case

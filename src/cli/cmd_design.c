@@ -349,7 +349,7 @@ int aems_cli_design(int argc, char **argv)
     }
 
     static aems_crush_design_check crush; /* what the tubes deliver against the springs */
-    if (aems_pipeline_crush_check(&in, &r, &c, &lt, v_crush, &crush, &err) != AEMS_OK) {
+    if (aems_pipeline_crush_check(&d, &in, &r, &c, &lt, v_crush, &crush, &err) != AEMS_OK) {
         fprintf(stderr, "aems design: %s\n", err.message);
         return AEMS_EXIT_INPUT;
     }
@@ -392,9 +392,11 @@ int aems_cli_design(int argc, char **argv)
             return AEMS_EXIT_INTERNAL;
         }
     }
-    if (verdict.code != AEMS_OK) {
+    aems_error cv; /* <crush><verdict>: the crush check may count */
+    int crush_fail = aems_pipeline_crush_verdict(&d, &crush, &cv) != AEMS_OK;
+    if (verdict.code != AEMS_OK)
         fprintf(stderr, "aems design: verdict FAIL: %s\n", verdict.message);
-        return AEMS_EXIT_VERDICT;
-    }
-    return AEMS_EXIT_OK;
+    if (crush_fail)
+        fprintf(stderr, "aems design: verdict FAIL: %s\n", cv.message);
+    return verdict.code != AEMS_OK || crush_fail ? AEMS_EXIT_VERDICT : AEMS_EXIT_OK;
 }

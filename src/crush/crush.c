@@ -217,3 +217,59 @@ int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt
     out->folds = m->l_m / (2.0 * out->fold_half_wavelength_m);
     return AEMS_OK;
 }
+
+/* ---- global bending or progressive folding (spec §3; the formulas in crush.h) ---- */
+
+static const char *const verdict_names[] = {"warn", "force", "all"};
+
+const char *aems_crush_verdict_name(int v)
+{
+    return v >= 0 && v < 3 ? verdict_names[v] : NULL;
+}
+
+int aems_crush_verdict_parse(const char *s, aems_crush_verdict *out)
+{
+    int k = name_index(verdict_names, 3, s);
+    if (k < 0)
+        return AEMS_EINVAL;
+    *out = (aems_crush_verdict)k;
+    return AEMS_OK;
+}
+
+int aems_crush_bending_screen(const aems_member_input *m, const aems_material *mat, double t_m,
+                              aems_crush_bending *out, aems_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const struct {
+        const char *name;
+        double v;
+    } f[] = {{"b", m->b_m}, {"h", m->h_m},  {"l", m->l_m},     {"t", t_m},
+             {"C", m->c_end}, {"sy", mat->sy_Pa}, {"e", mat->e_Pa}};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+        if (!positive(f[i].v))
+            return aems_error_set(err, AEMS_EINVAL, "%s: %g must be a finite number > 0",
+                                  f[i].name, f[i].v);
+    if (t_m >= 0.5 * fmin(m->b_m, m->h_m))
+        return aems_error_set(err, AEMS_EINVAL, "t: %g m must be below min(b, h)/2 = %g m",
+                              t_m, 0.5 * fmin(m->b_m, m->h_m));
+    if (!(mat->nu >= 0.0 && mat->nu < 0.5))
+        return aems_error_set(err, AEMS_EINVAL, "nu: %g must lie in [0, 0.5)", mat->nu);
+    const double pi2 = 9.869604401089358; /* π² */
+    double e = mat->e_Pa, sy = mat->sy_Pa, c = m->c_end;
+    double w = fmax(m->b_m, m->h_m) - t_m, tw = t_m / w;
+    out->plate_buckling_Pa = 4.0 * pi2 * e / (12.0 * (1.0 - mat->nu * mat->nu)) * tw * tw;
+    out->fold_stress_Pa = out->plate_buckling_Pa < sy ? sqrt(out->plate_buckling_Pa * sy) : sy;
+    double area, inertia;
+    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_WEAK, m->b_m, m->h_m, t_m, &area,
+                            &inertia);
+    double radius = sqrt(inertia / area);
+    double lam = m->l_m / radius;
+    out->slenderness = lam;
+    out->p_fold_N = area * out->fold_stress_Pa;
+    out->p_global_N = area * c * pi2 * e / (lam * lam); /* eq. 21 */
+    out->ratio = out->p_global_N / out->p_fold_N;
+    out->bending_likely = out->ratio < 1.0;
+    /* C π² E / λ² = σf */
+    out->critical_length_m = radius * sqrt(c * pi2 * e / out->fold_stress_Pa);
+    return AEMS_OK;
+}

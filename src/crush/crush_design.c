@@ -100,6 +100,13 @@ int aems_crush_check_design(const aems_column_input *ci, const aems_column_resul
         if (rc != AEMS_OK)
             return rc;
         mc->pcr_over_pm = mc->pcr_N / mc->crush.pm_dynamic_N;
+        if ((rc = aems_crush_bending_screen(&ci->members[i], &ci->material, mc->t_m,
+                                            &mc->bending, err)) != AEMS_OK) {
+            char msg[AEMS_ERROR_MSG_MAX];
+            snprintf(msg, sizeof msg, "%s", err ? err->message : "");
+            return aems_error_set(err, rc, "member %s: bending screen: %.900s", mr->name, msg);
+        }
+        out->any_bending |= mc->bending.bending_likely;
         out->any_extrapolated |= mc->crush.extrapolated;
         aems_crush_region_check *g = &out->region[j];
         g->sum_pcr_N += (double)mc->count * mc->pcr_N;
@@ -125,10 +132,55 @@ int aems_crush_check_design(const aems_column_input *ci, const aems_column_resul
                      "region %d: Lc%d %.1f mm exceeds the tubes' usable stroke %.1f mm",
                      j + 1, j + 1, g->lc_m * 1e3, g->usable_stroke_m * 1e3);
     }
+    for (size_t i = 0; i < out->n_members; i++) {
+        const aems_crush_member_check *mc = &out->members[i];
+        if (mc->bending.bending_likely && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
+            snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
+                     "member %s: global bending before the first fold: Euler load %.2f kN "
+                     "below the first-fold load %.2f kN (l %.1f mm > l_cr %.1f mm)",
+                     mc->name, mc->bending.p_global_N / 1e3, mc->bending.p_fold_N / 1e3,
+                     ci->members[i].l_m * 1e3, mc->bending.critical_length_m * 1e3);
+    }
     if (out->any_extrapolated && out->n_warnings < AEMS_CRUSH_MAX_WARNINGS)
         snprintf(out->warnings[out->n_warnings++], sizeof out->warnings[0],
                  "crush laws extrapolated: a member's C/t is outside the tested %g..%g",
                  AEMS_CRUSH_CT_TESTED_MIN, AEMS_CRUSH_CT_TESTED_MAX);
+    return AEMS_OK;
+}
+
+int aems_crush_check_verdict(const aems_crush_design_check *c, aems_crush_verdict counts,
+                             aems_error *verdict)
+{
+    if (counts == AEMS_CRUSH_VERDICT_WARN)
+        return AEMS_OK;
+    for (int j = 0; j < 2; j++) {
+        const aems_crush_region_check *g = &c->region[j];
+        if (!g->force_ok)
+            return aems_error_set(verdict, AEMS_EDESIGN,
+                                  "crush check: region %d's tubes give Σ n Pm,dyn = %.2f kN, "
+                                  "%.1f %% %s F̄s,%d = %.2f kN (tolerance %.3g %%)",
+                                  j + 1, g->sum_pm_dynamic_N / 1e3,
+                                  100.0 * fabs(g->fs_deviation),
+                                  g->fs_deviation < 0 ? "below" : "above", j + 1, g->fs_N / 1e3,
+                                  100.0 * c->tolerance);
+    }
+    if (counts != AEMS_CRUSH_VERDICT_ALL)
+        return AEMS_OK;
+    for (int j = 0; j < 2; j++) {
+        const aems_crush_region_check *g = &c->region[j];
+        if (!g->stroke_ok)
+            return aems_error_set(verdict, AEMS_EDESIGN,
+                                  "crush check: region %d: Lc%d = %.1f mm exceeds the tubes' "
+                                  "usable stroke %.1f mm",
+                                  j + 1, j + 1, g->lc_m * 1e3, g->usable_stroke_m * 1e3);
+    }
+    for (size_t i = 0; i < c->n_members; i++)
+        if (c->members[i].bending.bending_likely)
+            return aems_error_set(verdict, AEMS_EDESIGN,
+                                  "crush check: member %s would bend globally before its first "
+                                  "fold (Euler load %.2f kN below the first-fold load %.2f kN)",
+                                  c->members[i].name, c->members[i].bending.p_global_N / 1e3,
+                                  c->members[i].bending.p_fold_N / 1e3);
     return AEMS_OK;
 }
 

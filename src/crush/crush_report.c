@@ -40,6 +40,17 @@ cJSON *aems_crush_check_to_json(const aems_crush_design_check *c)
         num(o, "usable_stroke_m", m->crush.usable_stroke_m);
         num(o, "pcr_N", m->pcr_N);
         num(o, "pcr_over_pm", m->pcr_over_pm);
+        cJSON *b = cJSON_AddObjectToObject(o, "bending");
+        if (b) {
+            num(b, "plate_buckling_Pa", m->bending.plate_buckling_Pa);
+            num(b, "fold_stress_Pa", m->bending.fold_stress_Pa);
+            num(b, "p_fold_N", m->bending.p_fold_N);
+            num(b, "slenderness", m->bending.slenderness);
+            num(b, "p_global_N", m->bending.p_global_N);
+            num(b, "ratio", m->bending.ratio);
+            num(b, "critical_length_m", m->bending.critical_length_m);
+            cJSON_AddBoolToObject(b, "bending_likely", m->bending.bending_likely);
+        }
     }
     cJSON *rs = cJSON_AddArrayToObject(root, "regions");
     for (int j = 0; rs && j < 2; j++) {
@@ -95,19 +106,23 @@ int aems_crush_print_table(FILE *out, const aems_crush_design_check *c)
 {
     int bad = 0;
     bad |= fprintf(out, "\ncrush model (Abramowicz & Jones mean crushing force, docs/crush-model.md):\n"
-                        "%-8s %3s %5s %7s %-11s %7s %9s %9s %7s %8s %9s %8s\n",
+                        "%-8s %3s %5s %7s %-11s %7s %9s %9s %7s %8s %9s %8s %8s\n",
                    "member", "reg", "count", "t mm", "mode", "C/t", "Pm kN", "Pm,dyn kN",
-                   "H mm", "rate 1/s", "stroke mm", "Pcr/Pm") < 0;
+                   "H mm", "rate 1/s", "stroke mm", "Pcr/Pm", "l_cr m") < 0;
     for (size_t i = 0; i < c->n_members; i++) {
         const aems_crush_member_check *m = &c->members[i];
-        bad |= fprintf(out, "%-8s %3d %5ld %7.3f %-11s %7.1f%s %9.3f %9.3f %7.2f %8.2f %9.1f %8.3f\n",
+        bad |= fprintf(out, "%-8s %3d %5ld %7.3f %-11s %7.1f%s %9.3f %9.3f %7.2f %8.2f %9.1f %8.3f %7.2f%s\n",
                        m->name, m->region, m->count, m->t_m * 1e3,
                        aems_crush_mode_name(m->crush.mode), m->crush.c_over_t,
                        m->crush.extrapolated ? "*" : " ", m->crush.pm_static_N / 1e3,
                        m->crush.pm_dynamic_N / 1e3, m->crush.fold_half_wavelength_m * 1e3,
                        m->crush.strain_rate_per_s, m->crush.usable_stroke_m * 1e3,
-                       m->pcr_over_pm) < 0;
+                       m->pcr_over_pm, m->bending.critical_length_m,
+                       m->bending.bending_likely ? "!" : " ") < 0;
     }
+    if (c->any_bending)
+        bad |= fprintf(out, "  ! l > l_cr: the column buckles globally (eq. 21) before its first "
+                            "fold forms\n") < 0;
     if (c->any_extrapolated)
         bad |= fprintf(out, "  * C/t outside the tested %g..%g: the laws are extrapolated\n",
                        AEMS_CRUSH_CT_TESTED_MIN, AEMS_CRUSH_CT_TESTED_MAX) < 0;

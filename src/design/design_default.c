@@ -1,6 +1,7 @@
 /* design_default.c — the design's defaults, the built-in paper validation case (Tables 4
  * and 5), and the cross-field checks of a whole design. */
 #include "aems/design.h"
+#include "aems/crush.h"
 #include "design_internal.h"
 
 #include <math.h>
@@ -45,6 +46,10 @@ void aems_design_init(aems_design *d)
     d->export_.wall_gap_m = 1e-3;
     d->output.history_dt_s = 1e-4;
     d->lms_options.output_dt_s = d->output.history_dt_s;
+    d->crush.verdict = AEMS_CRUSH_VERDICT_WARN;
+    d->crush.tolerance = 0.10;
+    d->crush.rate_d_per_s = AEMS_CRUSH_RATE_D_PER_S;
+    d->crush.rate_q = AEMS_CRUSH_RATE_Q;
 }
 
 /* Every axis that is not swept holds one point: the case's value. */

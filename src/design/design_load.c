@@ -876,6 +876,23 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
     get_qty(L, ex, "wall-gap", AEMS_DIM_LENGTH, R_NONNEG, &e->wall_gap_m);
 }
 
+/* <crush>: the crush check in the verdict, its tolerance, the rate law (issue 13). */
+static void read_crush(loader *L, xmlNodePtr root, aems_design *d)
+{
+    xmlNodePtr cr = child(root, "crush");
+    if (!cr)
+        return;
+    xmlNodePtr v = child(cr, "verdict");
+    if (v && !is_bad(L, v)) {
+        char t[16];
+        text_of(L, v, t, sizeof t); /* the schema allows warn|force|all */
+        d->crush.verdict = !strcmp(t, "all") ? 2 : !strcmp(t, "force") ? 1 : 0;
+    }
+    get_qty(L, cr, "tolerance", AEMS_DIM_RATIO, R_POS, &d->crush.tolerance);
+    get_qty(L, cr, "rate-d", AEMS_DIM_RATE, R_POS, &d->crush.rate_d_per_s);
+    get_qty(L, cr, "rate-q", AEMS_DIM_RATIO, R_POS, &d->crush.rate_q);
+}
+
 /* Convert a schema-valid tree into the design, recording every value error. */
 static void read_design(loader *L, xmlNodePtr root, aems_design *d)
 {
@@ -908,6 +925,7 @@ static void read_design(loader *L, xmlNodePtr root, aems_design *d)
     read_energy_sweep(L, root, d);
     read_columns(L, root, d);
     read_export(L, root, d);
+    read_crush(L, root, d);
     get_qty(L, child(root, "output"), "history-interval", AEMS_DIM_TIME, R_POS,
             &d->output.history_dt_s);
     d->lms_options.output_dt_s = d->output.history_dt_s;

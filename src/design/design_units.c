@@ -41,15 +41,18 @@ static const unit_def units[] = {
     {AEMS_DIM_DENSITY, "kg/mm3", 1e9, 1.0},
     {AEMS_DIM_ACCEL, "m/s2", 1.0, 1.0},
     {AEMS_DIM_ACCEL, "g", AEMS_G_M_PER_S2, 1.0},
+    {AEMS_DIM_RATE, "1/s", 1.0, 1.0},
+    {AEMS_DIM_RATE, "1/ms", 1e3, 1.0},
 };
 
-static const char *const si[AEMS_DIM_COUNT] = {"1", "m", "kg", "m/s", "s", "Pa", "kg/m3", "m/s2"};
+static const char *const si[AEMS_DIM_COUNT] = {"1",  "m",     "kg",   "m/s", "s",
+                                               "Pa", "kg/m3", "m/s2", "1/s"};
 static const char *const dim_names[AEMS_DIM_COUNT] = {"ratio", "length", "mass", "speed",
                                                       "time", "stress", "density",
-                                                      "acceleration"};
+                                                      "acceleration", "strain rate"};
 static const char *const lists[AEMS_DIM_COUNT] = {
     "none, 1, %", "m, cm, mm", "kg, g, t", "m/s, km/h, mm/ms, mm/s", "s, ms, us",
-    "Pa, kPa, MPa, GPa, N/mm2", "kg/m3, g/cm3, t/mm3, kg/mm3", "g, m/s2"};
+    "Pa, kPa, MPa, GPa, N/mm2", "kg/m3, g/cm3, t/mm3, kg/mm3", "g, m/s2", "1/s, 1/ms"};
 
 /* Look the unit up for its dimension: the one table above is the whole truth. */
 static const unit_def *find(aems_dim dim, const char *unit)

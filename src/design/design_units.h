@@ -11,6 +11,7 @@ typedef enum aems_dim {
     AEMS_DIM_STRESS,      /* Pa */
     AEMS_DIM_DENSITY,     /* kg/m^3 */
     AEMS_DIM_ACCEL,       /* m/s^2 (g = 9.81 m/s^2, the LMS model's g) */
+    AEMS_DIM_RATE,        /* 1/s (strain rate: Cowper–Symonds D) */
     AEMS_DIM_COUNT
 } aems_dim;
 

@@ -126,6 +126,7 @@ int aems_pipeline_sweep_config(const aems_design *d, aems_sweep_config *cfg, aem
     cfg->cfc_dt_s = AEMS_DECEL_DT_S;
     cfg->clip_duration_s = AEMS_CLIP_DURATION_S;
     cfg->threads = d->sweep.threads;
+    aems_pipeline_crush_options(d, &cfg->crush); /* used with crush_columns set */
     int rc = grid_of(&d->sweep.r, &cfg->r, err);
     if (!rc)
         rc = grid_of(&d->sweep.gamma, &cfg->gamma, err);
@@ -394,6 +395,16 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         snprintf(r->verdict, sizeof r->verdict, "%s%.900s", r->verdict_pass ? "PASS" : "FAIL: ",
                  r->verdict_pass ? "" : v.message);
         aems_pipeline_crush_report(r);
+        aems_error cv;
+        if (r->crush_checked && aems_pipeline_crush_verdict(run, &r->crush, &cv) != AEMS_OK) {
+            /* <crush><verdict> makes the crush check count (docs/crush-model.md) */
+            size_t n = strlen(r->verdict);
+            snprintf(r->verdict + n, sizeof r->verdict - n, "%s%.600s",
+                     r->verdict_pass ? "" : "; ", cv.message);
+            if (r->verdict_pass)
+                snprintf(r->verdict, sizeof r->verdict, "FAIL: %.900s", cv.message);
+            r->verdict_pass = 0;
+        }
         if (!r->columns.all_intermediate) {
             /* a slender member would buckle globally (eq. 23): not a design to mesh */
             r->error_line = locate_member(run, &v);

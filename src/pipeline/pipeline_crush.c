@@ -20,7 +20,7 @@ static void side_compute(const aems_design *d, int crush, aems_tuning_side *out)
     aems_lms_case c = d->lms;
     aems_pipeline_column_input(d, NULL, &ci);
     aems_crush_design_options co;
-    aems_crush_design_options_default(&co);
+    aems_pipeline_crush_options(d, &co);
     aems_lms_options lo = d->lms_options;
     lo.record_history = 1;
     lo.output_dt_s = 0.0; /* events and end points: enough for the closing speeds */
@@ -82,7 +82,7 @@ int aems_pipeline_crush_tune(aems_pipeline_result *r, aems_error *err)
     static _Thread_local aems_column_input ci;
     aems_pipeline_column_input(run, NULL, &ci);
     aems_crush_design_options co;
-    aems_crush_design_options_default(&co);
+    aems_pipeline_crush_options(run, &co);
     int rc = aems_crush_tune(&run->lms, &ci, &co, &run->lms_options, &r->crush_tuning, err);
     if (rc != AEMS_OK)
         return rc;
@@ -98,7 +98,7 @@ void aems_pipeline_crush_report(aems_pipeline_result *r)
     double v[2] = {r->design.lms.v0_m_per_s, r->design.lms.v0_m_per_s};
     aems_crush_closing_speeds(&r->lms, v);
     aems_crush_design_options co;
-    aems_crush_design_options_default(&co);
+    aems_pipeline_crush_options(&r->design, &co);
     r->crush_checked = aems_crush_check_design(&r->column_in, &r->columns, &r->design.lms,
                                                &r->tuning, v, &co, &r->crush, NULL) == AEMS_OK;
 }

@@ -118,6 +118,11 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
         add_num(o, "t_given_m", mb->t_m > 0 ? mb->t_m : NAN);
         cJSON_AddItemToArray(ms, o);
     }
+    cJSON *cu = cJSON_AddObjectToObject(in, "crush"); /* <crush> (docs/crush-model.md) */
+    cJSON_AddStringToObject(cu, "verdict", aems_crush_verdict_name(d->crush.verdict));
+    add_num(cu, "tolerance", d->crush.tolerance);
+    add_num(cu, "rate_d_per_s", d->crush.rate_d_per_s);
+    add_num(cu, "rate_q", d->crush.rate_q);
     const aems_design_export *x = &d->export_;
     cJSON *ex = cJSON_AddObjectToObject(in, "export");
     cJSON_AddStringToObject(ex, "layout", x->layout);

@@ -231,14 +231,28 @@ int aems_pipeline_crush(const aems_crush_member *m, const aems_crush_options *o,
     return aems_crush_compute(m, o, v, r, err);
 }
 
-int aems_pipeline_crush_check(const aems_column_input *in, const aems_column_result *cr,
-                              const aems_lms_case *c, const aems_lms_tuning *t,
-                              const double v_m_per_s[2], aems_crush_design_check *out,
-                              aems_error *err)
+void aems_pipeline_crush_options(const aems_design *d, aems_crush_design_options *o)
+{
+    aems_crush_design_options_default(o);
+    o->tolerance = d->crush.tolerance;
+    o->rate_d_per_s = d->crush.rate_d_per_s;
+    o->rate_q = d->crush.rate_q;
+}
+
+int aems_pipeline_crush_check(const aems_design *d, const aems_column_input *in,
+                              const aems_column_result *cr, const aems_lms_case *c,
+                              const aems_lms_tuning *t, const double v_m_per_s[2],
+                              aems_crush_design_check *out, aems_error *err)
 {
     aems_crush_design_options o;
-    aems_crush_design_options_default(&o);
+    aems_pipeline_crush_options(d, &o);
     return aems_crush_check_design(in, cr, c, t, v_m_per_s, &o, out, err);
+}
+
+int aems_pipeline_crush_verdict(const aems_design *d, const aems_crush_design_check *c,
+                                aems_error *verdict)
+{
+    return aems_crush_check_verdict(c, (aems_crush_verdict)d->crush.verdict, verdict);
 }
 
 int aems_pipeline_crush_springs(const aems_design *d, const aems_lms_case *c,
@@ -249,7 +263,7 @@ int aems_pipeline_crush_springs(const aems_design *d, const aems_lms_case *c,
     if (rc != AEMS_OK)
         return rc;
     aems_crush_design_options o;
-    aems_crush_design_options_default(&o);
+    aems_pipeline_crush_options(d, &o);
     aems_lms_options lo;
     aems_lms_options_default(&lo);
     lo.rtol = d->lms_options.rtol > 0 ? d->lms_options.rtol : lo.rtol;
