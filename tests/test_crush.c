@@ -576,6 +576,12 @@ static void test_design_crush_settings(void **state)
     free(x);
     assert_int_equal(d.crush.verdict, AEMS_CRUSH_VERDICT_FORCE);
     assert_true(d.crush.rate_d_per_s == 40.4 && d.crush.rate_q == 5.0);
+    /* the sweep of the design in crush tuning uses them too (its options were all zero) */
+    aems_sweep_config cfg;
+    assert_int_equal(aems_pipeline_sweep_config(&d, &cfg, &e), AEMS_OK);
+    assert_true(cfg.crush.rate_d_per_s == 40.4 && cfg.crush.rate_q == 5.0);
+    assert_true(cfg.crush.tolerance == 0.10 && cfg.crush.crush.mode == AEMS_CRUSH_AUTO);
+    aems_sweep_config_free(&cfg);
     table5_check(&d, &k);
     assert_rel(k.members[0].crush.pm_static_N, 37970.29558579442, 1e-12);
     assert_rel(k.members[0].crush.rate_factor, 1.9259558199985012, 1e-12);
