@@ -18,6 +18,7 @@
 #include <time.h>
 
 #include "aems/filter.h"
+#include "aems/pipeline.h"
 #include "aems/sweep.h"
 
 /* CPU time of the calling thread (the breakdown: immune to other jobs on the machine). */

@@ -17,6 +17,8 @@
 #include "aems/crush.h"
 #include "aems/design.h"
 #include "aems/lms.h"
+#include "aems/filter.h"
+#include "aems/sweep.h"
 
 static void assert_abs(double got, double want, double tol)
 {
@@ -638,6 +640,123 @@ static void test_design_crush_bad(void **state)
     }
 }
 
+/* The crush tuning as it was before issue 13 item 5 (the reference of the fast path): rounds
+ * tune -> simulate (events, no a1) -> closing speeds from v_start or V0, to |dV| <= 1e-6 or
+ * the cap of 30, every round run. */
+static void reference_tune(aems_lms_solver *s, aems_lms_result *r, const double *v_start,
+                           const aems_lms_case *c, const aems_column_input *ci,
+                           const aems_crush_design_options *o, const aems_lms_options *lo,
+                           aems_crush_tuned *out)
+{
+    double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
+    aems_lms_options opt = *lo;
+    opt.record_history = 1;
+    opt.output_dt_s = 0.0;
+    opt.a1_dt_s = 0.0;
+    for (int it = 1; it <= AEMS_CRUSH_TUNE_MAX_ITERATIONS; it++) {
+        assert_int_equal(aems_crush_tune_springs(c, ci, o, v, out, NULL), AEMS_OK);
+        out->iterations = it;
+        assert_int_equal(aems_lms_solver_run(s, &out->lms, &opt, r, NULL), AEMS_OK);
+        double vn[2] = {v[0], v[1]};
+        aems_crush_closing_speeds(r, vn);
+        double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
+        v[0] = vn[0];
+        v[1] = vn[1];
+        if (dv <= 1e-6)
+            break;
+    }
+}
+
+/* Issue 13 item 5: the crush-tuned sweep (the run of the last round reused as the point's
+ * run, the shares and F̄p,max of the columns kept per thread, a 2-cycle of the closing speeds
+ * cut short) gives bit for bit the points of the reference: tune every point from V0 with
+ * every round, then run the tuned case with the sweep's options; the rule-1 companion
+ * (Δr 0.05, off the grid) from the point's settled speeds. Table 2 grid, 308 points, 23 of which never settle. */
+static void test_crush_sweep_identical(void **state)
+{
+    (void)state;
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    aems_sweep_config cfg;
+    aems_error err;
+    assert_int_equal(aems_sweep_config_preliminary(&cfg, &err), AEMS_OK);
+    cfg.crush_columns = &ci;
+    cfg.threads = 2;
+    cfg.rules.dr = 0.05; /* off the grid: every CM1 point has its companion run */
+    aems_sweep_result res;
+    aems_sweep_result_init(&res);
+    if (aems_sweep_run(&cfg, &res, &err) != AEMS_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(res.n_points, 308);
+    aems_lms_options main_o = cfg.lms, dr_o;
+    main_o.record_history = 0;
+    main_o.a1_dt_s = cfg.cfc_dt_s;
+    dr_o = main_o;
+    dr_o.a1_dt_s = 0.0;
+    aems_cfc_coeffs cfc;
+    assert_int_equal(aems_cfc_coeffs_compute(cfg.cfc_class, cfg.cfc_dt_s, &cfc, NULL), AEMS_OK);
+    aems_lms_solver *s;
+    assert_int_equal(aems_lms_solver_new(&s, NULL), AEMS_OK);
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    static aems_crush_tuned tu;
+    static double decel[1 << 14];
+    int unsettled = 0, companions = 0;
+    for (size_t i = 0; i < res.n_points; i++) {
+        const aems_sweep_point *p = &res.points[i];
+        aems_lms_case c = cfg.base;
+        c.r = p->r;
+        c.gamma = p->gamma;
+        reference_tune(s, &r, NULL, &c, &ci, &cfg.crush, &dr_o, &tu);
+        unsettled += tu.iterations == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+        double v_settled[2] = {tu.v_m_per_s[0], tu.v_m_per_s[1]};
+        assert_int_equal(aems_lms_solver_run(s, &tu.lms, &main_o, &r, NULL), AEMS_OK);
+        const aems_lms_metrics *m = &r.metrics, *q = &p->metrics;
+        assert_int_equal(p->status, AEMS_OK);
+        if (!(q->x1_max_m == m->x1_max_m && q->peak_decel_g == m->peak_decel_g &&
+              q->d_max_m[0] == m->d_max_m[0] && q->d_max_m[1] == m->d_max_m[1] &&
+              q->ke_end_J == m->ke_end_J && q->impact_loss_J == m->impact_loss_J &&
+              q->absorbed_J[0] == m->absorbed_J[0] && q->absorbed_J[1] == m->absorbed_J[1] &&
+              q->energy_balance_rel == m->energy_balance_rel &&
+              q->crash_mode == m->crash_mode && p->stats.steps == r.stats.steps &&
+              p->stats.events == r.stats.events &&
+              p->fp_N[0] == r.tuning.spring[0].fp_N && p->fp_N[1] == r.tuning.spring[1].fp_N))
+            fail_msg("point %zu (r %g, gamma %g): x1_max %.17g vs %.17g, peak %.17g vs %.17g",
+                     i, p->r, p->gamma, q->x1_max_m, m->x1_max_m, q->peak_decel_g,
+                     m->peak_decel_g);
+        for (int j = 0; j < 2; j++)
+            if (!((isnan(q->t_yield_s[j]) && isnan(m->t_yield_s[j])) ||
+                  q->t_yield_s[j] == m->t_yield_s[j]))
+                fail_msg("point %zu: t_yield %d", i, j);
+        /* the filtered peak: the same a1 samples */
+        assert_true(r.n_a1 <= sizeof decel / sizeof decel[0]);
+        for (size_t k = 0; k < r.n_a1; k++)
+            decel[k] = isfinite(r.a1_m_per_s2[k]) ? -r.a1_m_per_s2[k] / AEMS_G_M_PER_S2 : 0.0;
+        aems_cfc_pass(&cfc, decel, decel, r.n_a1, 0);
+        aems_cfc_pass(&cfc, decel, decel, r.n_a1, 1);
+        double peak = -INFINITY;
+        for (size_t k = 0; k < r.n_a1; k++)
+            peak = fmax(peak, decel[k]);
+        if (!(p->cfc_peak_g == peak))
+            fail_msg("point %zu: CFC peak %.17g vs %.17g", i, p->cfc_peak_g, peak);
+        if (m->crash_mode == 1) {
+            c.r += cfg.rules.dr;
+            reference_tune(s, &r, v_settled, &c, &ci, &cfg.crush, &dr_o, &tu);
+            assert_int_equal(aems_lms_solver_run(s, &tu.lms, &dr_o, &r, NULL), AEMS_OK);
+            assert_int_equal(p->crash_mode_dr, r.metrics.crash_mode);
+            companions++;
+        } else {
+            assert_int_equal(p->crash_mode_dr, 0);
+        }
+    }
+    assert_int_equal(unsettled, 23); /* the 2-cycles the fast path cuts short */
+    assert_true(companions > 0);
+    aems_lms_result_free(&r);
+    aems_lms_solver_free(s);
+    aems_sweep_result_free(&res);
+    aems_sweep_config_free(&cfg);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -651,6 +770,7 @@ int main(void)
         cmocka_unit_test(test_bending_screen),
         cmocka_unit_test(test_design_crush_settings),
         cmocka_unit_test(test_design_crush_bad),
+        cmocka_unit_test(test_crush_sweep_identical),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -295,9 +295,12 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
                     aems_crush_tuned *out, aems_error *err);
 
 /* The same on a caller's solver and result (a sweep thread's), so that no solver is built
- * per call; `scratch` is overwritten (it holds the last LMS run, history on, events only).
- * v_start (nullable: V0 for both) starts the closing-speed iteration, e.g. at a neighbouring
- * case's settled speeds. */
+ * per call; `scratch` is overwritten: it holds the last LMS run, which is the run of the
+ * tuned case out->lms with the options `lo` (their a1 samples too) plus a history of the
+ * events (aems_crush_tune runs without a1 samples). v_start (nullable: V0 for both) starts
+ * the closing-speed iteration, e.g. at a neighbouring case's settled speeds. A 2-cycle of
+ * the speeds reached bit for bit (a crash mode that flips between rounds) ends the rounds
+ * early with the result, and the count, the cap would give. */
 int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
                        const double *v_start, const aems_lms_case *c,
                        const aems_column_input *ci,

@@ -231,9 +231,49 @@ static int region_energy(const region_ctx *x, double fp, double *e, aems_error *
     return rc;
 }
 
-/* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max). */
-static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_error *err)
+/* The shares and F̄p,max of a region depend only on its members, the section model and the
+ * material, never on the case or the closing speed: a sweep solves thousands of cases on the
+ * same columns, so each thread keeps the last region's key and values (the scan of
+ * aems_column_max_load costs ~400 evaluations of eq. 17 per member). A hit returns exactly
+ * what the computation would. */
+typedef struct region_key {
+    aems_section_model section;
+    aems_material material;
+    size_t n_members;
+    aems_member_input members[AEMS_COLUMN_MAX_MEMBERS];
+} region_key;
+
+typedef struct region_cache {
+    int valid;
+    region_key key;
+    double share[AEMS_COLUMN_MAX_MEMBERS];
+    double fp_max;
+} region_cache;
+
+static void region_key_of(const region_ctx *x, region_key *k)
 {
+    memset(k, 0, sizeof *k); /* padding too: the key is compared with memcmp */
+    k->section = x->ci->section;
+    k->material = x->ci->material;
+    k->n_members = x->ci->n_members;
+    for (size_t i = 0; i < x->ci->n_members && i < AEMS_COLUMN_MAX_MEMBERS; i++)
+        if (x->ci->members[i].region == x->region)
+            k->members[i] = x->ci->members[i];
+}
+
+/* Shares and F̄p,max of region x (x->share filled); AEMS_OK or the error of a region that
+ * has no member or a member that carries no load (never cached). */
+static int region_limits(region_ctx *x, double *fp_max_out, aems_error *err)
+{
+    static _Thread_local region_cache cache[2];
+    region_cache *rc = &cache[x->region - 1];
+    region_key key;
+    region_key_of(x, &key);
+    if (rc->valid && !memcmp(&rc->key, &key, sizeof key)) {
+        memcpy(x->share, rc->share, sizeof x->share);
+        *fp_max_out = rc->fp_max;
+        return AEMS_OK;
+    }
     const aems_column_input *ci = x->ci;
     size_t n = 0;
     double fp_max = INFINITY;
@@ -252,6 +292,21 @@ static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_err
                                   m->name);
         fp_max = fmin(fp_max, pmax * (double)m->count / x->share[i]);
     }
+    rc->valid = 1;
+    rc->key = key;
+    memcpy(rc->share, x->share, sizeof rc->share);
+    rc->fp_max = fp_max;
+    *fp_max_out = fp_max;
+    return AEMS_OK;
+}
+
+/* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max). */
+static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_error *err)
+{
+    double fp_max = 0.0;
+    int rc0 = region_limits(x, &fp_max, err);
+    if (rc0 != AEMS_OK)
+        return rc0;
     double hi = fp_max * (1.0 - 1e-9), lo = 0.0, e_hi;
     int rc = region_energy(x, hi, &e_hi, err);
     if (rc != AEMS_OK)
@@ -355,7 +410,9 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
         return rc;
     aems_lms_result r;
     aems_lms_result_init(&r);
-    rc = aems_crush_tune_on(s, &r, NULL, c, ci, o, lo, out, err);
+    aems_lms_options opt = *lo;
+    opt.a1_dt_s = 0.0; /* the closing speeds need the events only */
+    rc = aems_crush_tune_on(s, &r, NULL, c, ci, o, &opt, out, err);
     aems_lms_result_free(&r);
     aems_lms_solver_free(s);
     return rc;
@@ -367,10 +424,10 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
                        const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err)
 {
     double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
+    double v_before[2] = {NAN, NAN}; /* the speeds the previous round started from */
     aems_lms_options opt = *lo;
     opt.record_history = 1;
     opt.output_dt_s = 0.0; /* events and end points: the yield is an event */
-    opt.a1_dt_s = 0.0;
     aems_lms_result *r = scratch;
     int rc = AEMS_OK;
     out->converged = 0;
@@ -383,12 +440,28 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
         double vn[2] = {v[0], v[1]};
         aems_crush_closing_speeds(r, vn);
         double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
-        v[0] = vn[0];
-        v[1] = vn[1];
         if (dv <= 1e-6) {
             out->converged = 1;
             break;
         }
+        /* A 2-cycle reached exactly (the crash mode flips between two rounds, issue 13
+         * item 5): this round leads back, bit for bit, to the speeds of the previous one,
+         * so every later round repeats these two. The cap's result is this round's when the
+         * rounds left are even, the next one's when odd: stop there, as the cap would. */
+        if (vn[0] == v_before[0] && vn[1] == v_before[1] &&
+            it < AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
+            if ((AEMS_CRUSH_TUNE_MAX_ITERATIONS - it) % 2) {
+                if ((rc = aems_crush_tune_springs(c, ci, o, vn, out, err)) ||
+                    (rc = aems_lms_solver_run(solver, &out->lms, &opt, r, err)))
+                    break;
+            }
+            out->iterations = AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+            break;
+        }
+        v_before[0] = v[0];
+        v_before[1] = v[1];
+        v[0] = vn[0];
+        v[1] = vn[1];
     }
     return rc;
 }

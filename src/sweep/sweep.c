@@ -165,15 +165,18 @@ static void point_case(const run_ctx *x, size_t i, aems_lms_case *c, size_t *ir)
     c->v0_m_per_s = axis_value(&x->v0, iv);
 }
 
-/* Crush tuning: replace the springs' s_j of case cs by its tubes' envelopes (closing speeds
- * iterated with LMS runs on the thread's solver). */
-static int crush_case(const run_ctx *x, thread_state *t, const double *v_start,
-                      aems_lms_case *cs, aems_error *e)
+/* Run case cs with options o into t->lms. Crush tuning: first replace the springs' s_j by
+ * its tubes' envelopes (closing speeds iterated with LMS runs on the thread's solver, with
+ * the options o plus the events); the last of those runs is the run of the tuned case, so
+ * it is not repeated (the history of events changes no metric, no a1 sample: the steps are
+ * the same, tests/test_crush.c compares the points with a tune-then-run sweep bit for bit). */
+static int run_case(const run_ctx *x, thread_state *t, const double *v_start,
+                    const aems_lms_options *o, aems_lms_case *cs, aems_error *e)
 {
     if (!x->cfg->crush_columns)
-        return AEMS_OK;
+        return aems_lms_solver_run(t->solver, cs, o, &t->lms, e);
     int rc = aems_crush_tune_on(t->solver, &t->lms, v_start, cs, x->cfg->crush_columns,
-                                &x->cfg->crush, &x->opts_dr, t->crush, e);
+                                &x->cfg->crush, o, t->crush, e);
     if (rc == AEMS_OK)
         *cs = t->crush->lms;
     return rc;
@@ -197,9 +200,7 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
     p->cfc_peak_g = p->clip3ms_g = NAN;
     aems_error e;
     aems_error_clear(&e);
-    int rc = crush_case(x, t, NULL, &cs, &e);
-    if (rc == AEMS_OK)
-        rc = aems_lms_solver_run(t->solver, &cs, &x->opts, &t->lms, &e);
+    int rc = run_case(x, t, NULL, &x->opts, &cs, &e);
     if (rc == AEMS_ENOMEM)
         return aems_error_set(err, rc, "%s", e.message);
     if (rc != AEMS_OK) {
@@ -227,9 +228,7 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
         double v_start[2];
         if (x->cfg->crush_columns)
             memcpy(v_start, t->crush->v_m_per_s, sizeof v_start);
-        rc = crush_case(x, t, x->cfg->crush_columns ? v_start : NULL, &cs, &e);
-        if (rc == AEMS_OK)
-            rc = aems_lms_solver_run(t->solver, &cs, &x->opts_dr, &t->lms, &e);
+        rc = run_case(x, t, x->cfg->crush_columns ? v_start : NULL, &x->opts_dr, &cs, &e);
         if (rc == AEMS_ENOMEM)
             return aems_error_set(err, rc, "%s", e.message);
         p->crash_mode_dr = rc == AEMS_OK ? t->lms.metrics.crash_mode : 0;
