@@ -6,7 +6,7 @@
  * sweep lines give wall time and process CPU time: on a shared machine the CPU figure is
  * what dedicated cores would do. Both spring tunings are timed: paper (F̄s = F̄p/s) and crush
  * (each point's springs the envelopes of the Table 5 members, issue 13: a root solve per
- * region and a few LMS runs per point).
+ * region and a few LMS runs per point), as whole sweeps and as the medians of one point.
  *
  * usage: build/bench/bench_sweep [N [THREADS...]]   e.g. bench_sweep 20000 1 2
  * The r step is 0.1/k so that r + Δr (Δr = 0.1) is a grid point and rule 1 needs no
@@ -132,6 +132,67 @@ static int breakdown(size_t samples, double rtol, int method)
     return 0;
 }
 
+/* Issue 13 item 5: one point in each tuning, as medians of thread CPU time over `samples`
+ * points spread over the Table 2 grid, in the same process: paper = the LMS run with the
+ * sweep's options (metrics + a1 at 10 kHz); crush = the crush tuning of the point with the
+ * Table 5 members (root solves, the closing-speed rounds, the last round's run being the
+ * point's run, as in the sweep). Neither includes the CFC filter, the clip or the OLC. */
+static int crush_breakdown(size_t samples)
+{
+    aems_lms_solver *s;
+    aems_error err;
+    if (aems_lms_solver_new(&s, &err) != AEMS_OK) {
+        fprintf(stderr, "bench_sweep: %s\n", err.message);
+        return -1;
+    }
+    aems_lms_result res;
+    aems_lms_result_init(&res);
+    aems_lms_options o;
+    aems_lms_options_default(&o);
+    o.record_history = 0;
+    o.method = AEMS_SWEEP_METHOD;
+    o.a1_dt_s = 1e-4;
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    aems_crush_design_options co;
+    aems_crush_design_options_default(&co);
+    static aems_crush_tuned tu;
+    double *tp = malloc(samples * sizeof *tp), *tc = malloc(samples * sizeof *tc);
+    double rounds = 0.0;
+    size_t ok = 0, settled = 0;
+    for (size_t k = 0; tp && tc && k < samples; k++) {
+        aems_lms_case c;
+        double r = 0.3 + 2.7 * (double)((k * 37) % samples) / (double)samples;
+        double g = 0.6 + 1.0 * (double)((k * 101) % samples) / (double)samples;
+        aems_lms_case_preliminary(&c, r, g);
+        double t0 = thread_cpu_s();
+        int rc = aems_lms_solver_run(s, &c, &o, &res, &err);
+        double t1 = thread_cpu_s();
+        if (rc == AEMS_OK)
+            rc = aems_crush_tune_on(s, &res, NULL, &c, &ci, &co, &o, &tu, &err);
+        double t2 = thread_cpu_s();
+        if (rc != AEMS_OK)
+            continue;
+        tp[ok] = t1 - t0;
+        tc[ok] = t2 - t1;
+        rounds += tu.iterations;
+        settled += tu.converged;
+        ok++;
+    }
+    if (ok) {
+        double mp = median(tp, ok), mc = median(tc, ok);
+        printf("one point, thread CPU time (median of %zu): paper tuning (LMS run + a1) %.1f us, "
+               "crush tuning (root solves, rounds, the point's run) %.1f us = %.2f x paper; "
+               "rounds %.2f on average, %zu settled\n",
+               ok, 1e6 * mp, 1e6 * mc, mc / mp, rounds / (double)ok, settled);
+    }
+    free(tp);
+    free(tc);
+    aems_lms_result_free(&res);
+    aems_lms_solver_free(s);
+    return ok ? 0 : -1;
+}
+
 int main(int argc, char **argv)
 {
     double n_target = argc > 1 ? atof(argv[1]) : 1e6;
@@ -192,7 +253,7 @@ int main(int argc, char **argv)
     }
     }
     aems_sweep_config_free(&cfg);
-    if (breakdown(2000, 1e-10, AEMS_LMS_TAYLOR) != 0 || breakdown(2000, 1e-10, AEMS_LMS_ADAMS) != 0 ||
+    if (crush_breakdown(2000) != 0 || breakdown(2000, 1e-10, AEMS_LMS_TAYLOR) != 0 || breakdown(2000, 1e-10, AEMS_LMS_ADAMS) != 0 ||
         breakdown(2000, 1e-6, AEMS_LMS_ADAMS) != 0)
         return 3;
     return 0;

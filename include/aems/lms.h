@@ -190,6 +190,11 @@ typedef struct aems_lms_options {
                             * result.a1_m_per_s2 (for the CFC 60 filter). Works with
                             * record_history = 0 and costs one interpolation per sample;
                             * 0 (default): off. At an event time the value after the event. */
+    /* --- additive fields (issue 13) --- */
+    int stop_when_crushing; /* 1: end the run at the first event after which both springs
+                             * have been in Z2 or Z3 (the crush tuning's closing speeds need
+                             * no more); the result then covers [0, that event] only, its
+                             * metrics are of that part. 0 (default): run to t_end. */
 } aems_lms_options;
 
 /* rtol 1e-10 (the energy balance then closes to ~1e-9), atol_scale 1, output_dt 1e-4 s

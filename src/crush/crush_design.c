@@ -425,18 +425,30 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
 {
     double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
     double v_before[2] = {NAN, NAN}; /* the speeds the previous round started from */
-    aems_lms_options opt = *lo;
-    opt.record_history = 1;
-    opt.output_dt_s = 0.0; /* events and end points: the yield is an event */
+    /* A round needs the run only until both springs crush (their closing speeds); the
+     * last round's run is the result's, whole and with lo's a1 samples. A round runs whole
+     * when the last two changes of the speeds predict this one settles (they shrink
+     * geometrically, by ~0.007 a round on the Table 2 grid); a part run that settles after
+     * all is run again whole. Either way each round's speeds, and the result, are those of
+     * whole runs: the part is the same integration, stopped. */
+    aems_lms_options whole = *lo, part;
+    whole.record_history = 1;
+    whole.output_dt_s = 0.0; /* events and end points: the yield is an event */
+    whole.stop_when_crushing = 0;
+    part = whole;
+    part.a1_dt_s = 0.0;
+    part.stop_when_crushing = 1;
     aems_lms_result *r = scratch;
-    int rc = AEMS_OK;
+    int rc = AEMS_OK, ran_whole = 0;
+    double dv1 = NAN, dv2 = NAN; /* the changes of the last two rounds */
     out->converged = 0;
     for (int it = 1; it <= AEMS_CRUSH_TUNE_MAX_ITERATIONS; it++) {
         if ((rc = aems_crush_tune_springs(c, ci, o, v, out, err)))
-            break;
+            return rc;
         out->iterations = it;
-        if ((rc = aems_lms_solver_run(solver, &out->lms, &opt, r, err)))
-            break;
+        ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+        if ((rc = aems_lms_solver_run(solver, &out->lms, ran_whole ? &whole : &part, r, err)))
+            return rc;
         double vn[2] = {v[0], v[1]};
         aems_crush_closing_speeds(r, vn);
         double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
@@ -451,9 +463,9 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
         if (vn[0] == v_before[0] && vn[1] == v_before[1] &&
             it < AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
             if ((AEMS_CRUSH_TUNE_MAX_ITERATIONS - it) % 2) {
-                if ((rc = aems_crush_tune_springs(c, ci, o, vn, out, err)) ||
-                    (rc = aems_lms_solver_run(solver, &out->lms, &opt, r, err)))
-                    break;
+                if ((rc = aems_crush_tune_springs(c, ci, o, vn, out, err)))
+                    return rc;
+                ran_whole = 0;
             }
             out->iterations = AEMS_CRUSH_TUNE_MAX_ITERATIONS;
             break;
@@ -462,6 +474,10 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
         v_before[1] = v[1];
         v[0] = vn[0];
         v[1] = vn[1];
+        dv2 = dv1;
+        dv1 = dv;
     }
+    if (!ran_whole)
+        rc = aems_lms_solver_run(solver, &out->lms, &whole, r, err);
     return rc;
 }

@@ -64,6 +64,7 @@ void aems_lms_options_default(aems_lms_options *o)
     o->max_steps = 100000;
     o->method = AEMS_LMS_ADAMS;
     o->a1_dt_s = 0.0;
+    o->stop_when_crushing = 0;
 }
 
 void aems_lms_result_init(aems_lms_result *r)
@@ -734,6 +735,7 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
         rc.next_out = 1;
     }
     int rootsfound[LMS_NG];
+    int crushing[2] = {0, 0}, stopped = 0; /* stop_when_crushing: j has been in Z2 or Z3 */
     for (;;) {
         double tret = t;
         int adv = in.advance(in.ctx, &tret, y, rootsfound);
@@ -790,6 +792,12 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
                 return fail(&rc, t, *in.what, f, err);
             if (o->record_history) /* after restart: the work origin is the new segment's */
                 add_sample(&rc, t, y, 1);
+            if (o->stop_when_crushing) {
+                for (int j = 0; j < 2; j++)
+                    crushing[j] |= m->sp[j].mode == AEMS_MODE_Z2 || m->sp[j].mode == AEMS_MODE_Z3;
+                if ((stopped = crushing[0] && crushing[1]))
+                    break;
+            }
             continue;
         }
         if (adv == LMS_ADV_END || tret >= c->t_end_s)
@@ -798,7 +806,8 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
     in.add_stats(in.ctx, &out->stats);
     for (int j = 0; j < 2; j++)
         rc.work[j] = work_at(&rc, j, y);
-    if (o->record_history && (out->n_history == 0 || out->history[out->n_history - 1].t_s < c->t_end_s))
+    if (o->record_history && !stopped &&
+        (out->n_history == 0 || out->history[out->n_history - 1].t_s < c->t_end_s))
         add_sample(&rc, c->t_end_s, y, 0);
     if (rc.oom)
         return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for events/history");
