@@ -295,19 +295,26 @@ static void test_bad_input(void **state)
 
 /* The paper's Table 4/5 case under the paper tuning: the region sums of the spec against
  * F̄s = F̄p/3, and the warnings (region 1 exceeds its F̄s by 19 %; both Lc exceed 0.73 l). */
+/* The validation case (paper tuning) and its Table 5 columns sized for it. */
+static void table5_case(aems_lms_case *c, aems_lms_tuning *t, aems_column_input *ci,
+                        aems_column_result *cr)
+{
+    aems_lms_case_validation(c);
+    assert_int_equal(aems_lms_tune(c, t, NULL), AEMS_OK);
+    aems_column_input_table5(ci);
+    ci->fp_N[0] = t->spring[0].fp_N;
+    ci->fp_N[1] = t->spring[1].fp_N;
+    assert_int_equal(aems_column_design(ci, cr, NULL), AEMS_OK);
+}
+
 static void test_design_check_table5(void **state)
 {
     (void)state;
     aems_lms_case c;
-    aems_lms_case_validation(&c);
     aems_lms_tuning t;
-    assert_int_equal(aems_lms_tune(&c, &t, NULL), AEMS_OK);
     static aems_column_input ci;
     static aems_column_result cr;
-    aems_column_input_table5(&ci);
-    ci.fp_N[0] = t.spring[0].fp_N;
-    ci.fp_N[1] = t.spring[1].fp_N;
-    assert_int_equal(aems_column_design(&ci, &cr, NULL), AEMS_OK);
+    table5_case(&c, &t, &ci, &cr);
     static aems_crush_design_check k;
     const double v[2] = {10.0, 10.0};
     aems_error err;
@@ -531,15 +538,10 @@ static char *example_crush(const char *crush)
 static void table5_check(const aems_design *d, aems_crush_design_check *k)
 {
     aems_lms_case c;
-    aems_lms_case_validation(&c);
     aems_lms_tuning t;
-    assert_int_equal(aems_lms_tune(&c, &t, NULL), AEMS_OK);
     static aems_column_input ci;
     static aems_column_result cr;
-    aems_column_input_table5(&ci);
-    ci.fp_N[0] = t.spring[0].fp_N;
-    ci.fp_N[1] = t.spring[1].fp_N;
-    assert_int_equal(aems_column_design(&ci, &cr, NULL), AEMS_OK);
+    table5_case(&c, &t, &ci, &cr);
     const double v[2] = {10.0, 10.0};
     aems_error err;
     if (aems_pipeline_crush_check(d, &ci, &cr, &c, &t, v, k, &err) != AEMS_OK)
