@@ -106,7 +106,8 @@ static void test_every_card(void **state)
         "*MAT_RIGID", "*NODE", "*ELEMENT_SHELL", "*SET_NODE_LIST", "*SET_PART_LIST",
         "*CONSTRAINED_NODAL_RIGID_BODY", "*CONSTRAINED_EXTRA_NODES_SET", "*ELEMENT_MASS",
         "*INITIAL_VELOCITY", "*RIGIDWALL_PLANAR_ID", "*CONTACT_AUTOMATIC_SINGLE_SURFACE_ID",
-        "*END"};
+        "*DATABASE_SECFORC", "*DATABASE_RBDOUT", "*DATABASE_RCFORC",
+        "*DATABASE_CROSS_SECTION_PLANE_ID", "*END"};
     for (size_t i = 0; i < sizeof cards / sizeof cards[0]; i++)
         if (!data_line(f->deck, cards[i], 0, 0) && strcmp(cards[i], "*END"))
             fail_msg("card %s missing", cards[i]);
@@ -192,7 +193,9 @@ static void test_parts_sections(void **state)
         assert_true(fnum(l, 0, 10) == p->id && fnum(l, 10, 10) == p->id);
         assert_true(fnum(l, 20, 10) == (p->kind == AEMS_PART_MEMBER ? 1 : 2));
         l = data_line(f->deck, "*SECTION_SHELL", (int)i, 0);
-        assert_true(fnum(l, 0, 10) == p->id && fnum(l, 10, 10) == 2 && fnum(l, 30, 10) == 5);
+        /* NIP 5 for the members, 1 for the rigid bumper (OpenRadioss warning 1084) */
+        assert_true(fnum(l, 0, 10) == p->id && fnum(l, 10, 10) == 2 &&
+                    fnum(l, 30, 10) == (p->kind == AEMS_PART_MEMBER ? 5 : 1));
         l = data_line(f->deck, "*SECTION_SHELL", (int)i, 1);
         for (int c = 0; c < 4; c++)
             assert_true(fabs(fnum(l, 10 * c, 10) - p->thickness_m * 1e3) < 1e-12);
@@ -271,6 +274,55 @@ static void test_set_ids(void **state)
     assert_true(fnum(l, 10, 10) == aems_mesh_ring_node(f->m, k2p, k2p->n_rows, 0));
 }
 
+/* Issue 16 item 1: one cross section per member part (CSID = part id, its own part set,
+ * the plane x = the middle of the member's last element row, normal +x), SECFORC / RBDOUT /
+ * RCFORC at the history interval, Cowper–Symonds C = 40.4 1/s = 0.0404 1/ms and P = 5 on the
+ * flow curve, crash shell settings ISTUPD 1 and BWC 1. The fixture's 20 mm mesh: k2p from
+ * x = 1 mm, 750 mm long, ceil(750/20) = 38 rows: plane at 751 - 750/76 = 741.132 mm; k1p 350
+ * mm, 18 rows, ends at 1101 mm: 1101 - 350/36 = 1091.278 mm. */
+static void test_crash_outputs(void **state)
+{
+    fixture *f = *state;
+    long nmem = 0;
+    for (size_t i = 0; i < aems_mesh_part_count(f->m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(f->m, i);
+        if (p->kind != AEMS_PART_MEMBER)
+            continue;
+        const char *l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", (int)nmem, 0);
+        assert_non_null(l);
+        assert_true(fnum(l, 0, 10) == p->id);
+        l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", (int)nmem, 1);
+        long psid = (long)fnum(l, 0, 10);
+        assert_int_equal(psid, 10 + p->id);
+        double x = (p->x1_m - 0.5 * (p->x1_m - p->x0_m) / p->n_rows) * 1e3;
+        assert_true(fabs(fnum(l, 10, 10) - x) < 1e-3); /* 10 columns */
+        assert_true(fnum(l, 40, 10) > fnum(l, 10, 10));            /* normal +x */
+        assert_true(fnum(l, 20, 10) == fnum(l, 50, 10) && fnum(l, 30, 10) == fnum(l, 60, 10));
+        /* its part set holds the part alone: the 6th.. *SET_PART_LIST */
+        l = data_line(f->deck, "*SET_PART_LIST", (int)(1 + nmem), 0);
+        assert_int_equal((long)fnum(l, 0, 10), psid);
+        l = data_line(f->deck, "*SET_PART_LIST", (int)(1 + nmem), 1);
+        assert_true(fnum(l, 0, 10) == p->id);
+        nmem++;
+    }
+    assert_int_equal(nmem, 4);
+    assert_null(data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 4, 0));
+    const char *l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 0, 1);
+    assert_true(fabs(fnum(l, 10, 10) - 741.132) < 1e-3);
+    l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 1, 1);
+    assert_true(fabs(fnum(l, 10, 10) - 1091.278) < 1e-3);
+    static const char *const out[] = {"*DATABASE_SECFORC", "*DATABASE_RBDOUT",
+                                      "*DATABASE_RCFORC"};
+    for (int k = 0; k < 3; k++) {
+        l = data_line(f->deck, out[k], 0, 0);
+        assert_true(fnum(l, 0, 10) == 0.1 && fnum(l, 10, 10) == 1);
+    }
+    l = data_line(f->deck, "*MAT_PIECEWISE_LINEAR_PLASTICITY", 0, 1);
+    assert_true(fabs(fnum(l, 0, 10) - 0.0404) < 1e-15 && fnum(l, 10, 10) == 5.0);
+    l = data_line(f->deck, "*CONTROL_SHELL", 0, 0);
+    assert_true(fnum(l, 30, 10) == 1 && fnum(l, 50, 10) == 1);
+}
+
 static void test_deterministic(void **state)
 {
     fixture *f = *state;
@@ -328,7 +380,8 @@ static void test_column_grid(void **state)
             int title = (!strncmp(kw, "*TITLE\n", 7) ||
                          (!strncmp(kw, "*PART\n", 6) && after_kw == 0));
             int id_title = after_kw == 0 && (!strncmp(kw, "*RIGIDWALL_PLANAR_ID\n", 21) ||
-                                             !strncmp(kw, "*CONTACT_AUTOMATIC_SINGLE", 25));
+                                             !strncmp(kw, "*CONTACT_AUTOMATIC_SINGLE", 25) ||
+                                             !strncmp(kw, "*DATABASE_CROSS_SECTION", 23));
             int w8 = !strncmp(kw, "*NODE\n", 6) || !strncmp(kw, "*ELEMENT_SHELL\n", 15) ||
                      !strncmp(kw, "*ELEMENT_MASS\n", 14);
             if (title) {
@@ -395,7 +448,7 @@ int main(void)
         cmocka_unit_test(test_mesh_and_mass), cmocka_unit_test(test_set_ids),
         cmocka_unit_test(test_deterministic), cmocka_unit_test(test_golden),
         cmocka_unit_test(test_column_grid),   cmocka_unit_test(test_mirrored_sets),
-        cmocka_unit_test(test_history_interval),
+        cmocka_unit_test(test_history_interval), cmocka_unit_test(test_crash_outputs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

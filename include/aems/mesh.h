@@ -71,6 +71,11 @@ typedef struct aems_fe_member {
 } aems_fe_member;
 
 /* Elastic-plastic material of the members (and the density of the rigid parts). */
+/* Cowper–Symonds constants of mild steel on the yield stress (issue 16: D = 40.4 1/s, q = 5),
+ * the FE decks' default. */
+#define AEMS_FE_RATE_D_MILD_STEEL_PER_S 40.4
+#define AEMS_FE_RATE_Q_MILD_STEEL 5.0
+
 typedef struct aems_fe_material {
     char name[AEMS_NAME_MAX];
     double density_kg_m3;
@@ -80,6 +85,9 @@ typedef struct aems_fe_material {
     size_t n_curve;           /* plastic curve points (effective plastic strain, stress) */
     double curve_eps[AEMS_FE_MAX_CURVE];   /* first must be 0, increasing */
     double curve_sig_Pa[AEMS_FE_MAX_CURVE]; /* first must be sy_Pa, non-decreasing */
+    /* Cowper–Symonds strain rate on the flow stress, σ = σ0 [1 + (ε̇/D)^(1/q)]: D in 1/s and
+     * q, both > 0, or both 0 for none (aems_pipeline_fe_input: mild steel D 40.4, q 5) */
+    double rate_d_per_s, rate_q;
 } aems_fe_material;
 
 /* Everything the FE model needs besides the layout. */

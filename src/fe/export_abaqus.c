@@ -268,6 +268,13 @@ static int blk_materials(FILE *f, void *user, aems_error *err)
         putg(a, (mat->sy_Pa + h) * a->u.stress);
         fe_out_str(a->o, ", 1.\n");
     }
+    if (mat->rate_d_per_s > 0) { /* Cowper–Symonds: ε̇ = D (σ/σ0 − 1)^q */
+        fe_out_str(a->o, "*RATE DEPENDENT, TYPE=POWER LAW\n");
+        putg(a, mat->rate_d_per_s / a->u.time);
+        fe_out_str(a->o, ", ");
+        putg(a, mat->rate_q);
+        fe_out_str(a->o, "\n");
+    }
     return flush_blk(a, "the materials", err);
 }
 

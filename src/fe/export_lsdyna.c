@@ -28,6 +28,7 @@ typedef struct dyna {
     int iw, rw, dec;         /* id width 8, coordinate width 16, decimals that fit */
     long pid_engine, pid_body, pid_bumper;
     long set_all, set_engine, set_body, set_bumper, set_members;
+    long set_section0;       /* + part id: the part set of a member's cross section */
     long mid_steel, mid_rigid;
     long eid_mass_engine, eid_mass_body;
 } dyna;
@@ -99,8 +100,10 @@ static int blk_materials(FILE *f, void *user, aems_error *err)
     fr(d, 0.0, W);
     fr(d, 0.0, W);
     nl(d);
+    /* Cowper–Symonds on the curve (LCSR 0, VP 0): C = D in 1/(deck time), P = q */
     str(d, "$#       c         p      lcss      lcsr        vp\n");
-    fr(d, 0.0, W), fr(d, 0.0, W), fi(d, 0, W), fi(d, 0, W), fr(d, 0.0, W);
+    fr(d, mat->rate_d_per_s / d->u.time, W), fr(d, mat->rate_q, W), fi(d, 0, W), fi(d, 0, W);
+    fr(d, 0.0, W);
     nl(d);
     str(d, "$#    eps1      eps2      eps3      eps4      eps5      eps6      eps7      eps8\n");
     for (size_t k = 0; k < 8; k++)
@@ -153,7 +156,10 @@ static int blk_parts(FILE *f, void *user, aems_error *err)
         nl(d);
         str(d, "*SECTION_SHELL\n"
                "$#   secid    elform      shrf       nip     propt   qr/irid     icomp     setyp\n");
-        fi(d, p->id, W), fi(d, 2, W), fr(d, 0.8333, W), fi(d, 5, W), fr(d, 1.0, W);
+        /* NIP 5 through the members' thickness; 1 for the rigid bumper (OpenRadioss maps
+         * *MAT_RIGID to LAW1 and warns, ID 1084, when a LAW1 shell has more than 1 point) */
+        fi(d, p->id, W), fi(d, 2, W), fr(d, 0.8333, W);
+        fi(d, p->kind == AEMS_PART_MEMBER ? 5 : 1, W), fr(d, 1.0, W);
         fi(d, 0, W), fi(d, 0, W), fi(d, 1, W);
         nl(d);
         str(d, "$#      t1        t2        t3        t4      nloc     marea      idof    edgset\n");
@@ -304,7 +310,52 @@ static int blk_sets(FILE *f, void *user, aems_error *err)
         if (aems_mesh_part_get(d->m, i)->kind == AEMS_PART_MEMBER)
             list_add(d, &l, aems_mesh_part_get(d->m, i)->id);
     list_end(d, &l);
+    /* one part set per member part, for its *DATABASE_CROSS_SECTION_PLANE */
+    for (size_t i = 0; i < aems_mesh_part_count(d->m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(d->m, i);
+        if (p->kind != AEMS_PART_MEMBER)
+            continue;
+        char what[160];
+        snprintf(what, sizeof what, "%s: the part of its cross section %d", p->label, p->id);
+        set_header(d, "*SET_PART_LIST", d->set_section0 + p->id, what);
+        list_add(d, &l, p->id);
+        list_end(d, &l);
+    }
     return done(d, "the sets", err);
+}
+
+/* One *DATABASE_CROSS_SECTION_PLANE_ID per member part (CSID = part id, so SECFORC's
+ * section# is the part id): the plane x = the middle of the member's last element row (its
+ * rear end, where the force reaches the engine or the body), normal +x, unbounded (LENL =
+ * LENM = 0) but limited to the member's part set. Card layout: LS-DYNA's CSID/title, PSID
+ * XCT YCT ZCT XCH YCH ZCH RADIUS, XHEV YHEV ZHEV LENL LENM ID ITYPE; OpenRadioss' LS-DYNA
+ * reader maps it to /SECT (Radioss' "LS-DYNA Input Interface" page of the keyword). */
+static int blk_cross_sections(FILE *f, void *user, aems_error *err)
+{
+    dyna *d = user;
+    fe_out_init(d->o, f);
+    for (size_t i = 0; i < aems_mesh_part_count(d->m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(d->m, i);
+        if (p->kind != AEMS_PART_MEMBER)
+            continue;
+        double x = p->x1_m - 0.5 * (p->x1_m - p->x0_m) / p->n_rows;
+        double L = d->u.length;
+        char title[160];
+        snprintf(title, sizeof title, "%.48s section force (rear element row)\n", p->label);
+        str(d, "*DATABASE_CROSS_SECTION_PLANE_ID\n$#    csid                                                               title\n");
+        fi(d, p->id, W);
+        str(d, title);
+        str(d, "$#    psid       xct       yct       zct       xch       ych       zch    radius\n");
+        fi(d, d->set_section0 + p->id, W);
+        fr(d, x * L, W), fr(d, p->yc_m * L, W), fr(d, p->zc_m * L, W);
+        fr(d, (x + 0.1) * L, W), fr(d, p->yc_m * L, W), fr(d, p->zc_m * L, W), fr(d, 0.0, W);
+        nl(d);
+        str(d, "$#    xhev      yhev      zhev      lenl      lenm        id     itype\n");
+        fr(d, x * L, W), fr(d, (p->yc_m + 0.1) * L, W), fr(d, p->zc_m * L, W);
+        fr(d, 0.0, W), fr(d, 0.0, W), fi(d, 0, W), fi(d, 0, W);
+        nl(d);
+    }
+    return done(d, "the cross sections", err);
 }
 
 static int blk_constraints(FILE *f, void *user, aems_error *err)
@@ -401,6 +452,7 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     d.pid_engine = npid + 1;
     d.pid_body = npid + 2;
     d.set_all = 1, d.set_engine = 2, d.set_body = 3, d.set_bumper = 4, d.set_members = 5;
+    d.set_section0 = 10;
     d.mid_steel = 1, d.mid_rigid = 2;
     d.eid_mass_engine = aems_mesh_element_count(m) + 1;
     d.eid_mass_body = aems_mesh_element_count(m) + 2;
@@ -457,6 +509,7 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     rc |= aems_template_set_block(v, "elements", blk_elements, &d);
     rc |= aems_template_set_block(v, "sets", blk_sets, &d);
     rc |= aems_template_set_block(v, "constraints", blk_constraints, &d);
+    rc |= aems_template_set_block(v, "cross_sections", blk_cross_sections, &d);
     rc |= aems_template_set_block(v, "masses", blk_masses, &d);
     if (rc || bad) {
         aems_template_vars_free(v);

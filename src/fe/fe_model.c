@@ -142,6 +142,11 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
     if (!isfinite(mat->su_Pa) || mat->su_Pa < mat->sy_Pa)
         return aems_error_set(err, AEMS_EINVAL, "material: Su = %g Pa must be >= Sy = %g Pa",
                               mat->su_Pa, mat->sy_Pa);
+    int rate_none = mat->rate_d_per_s == 0 && mat->rate_q == 0;
+    if (!rate_none && !(positive(mat->rate_d_per_s) && positive(mat->rate_q)))
+        return aems_error_set(err, AEMS_EINVAL, "material: Cowper-Symonds D = %g 1/s and q = %g "
+                              "must both be > 0 (or both 0: no strain rate)",
+                              mat->rate_d_per_s, mat->rate_q);
     if (mat->n_curve == 0) {
         if (!isfinite(mat->etan_Pa) || mat->etan_Pa < 0 || mat->etan_Pa >= mat->e_Pa)
             return aems_error_set(err, AEMS_EINVAL,

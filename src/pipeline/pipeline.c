@@ -179,6 +179,8 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     fm->curve_eps[1] = 0.2, fm->curve_sig_Pa[1] = fm->su_Pa;
     fm->curve_eps[2] = 1.0, fm->curve_sig_Pa[2] = fm->su_Pa;
     fm->etan_Pa = (fm->su_Pa - fm->sy_Pa) / 0.2;
+    fm->rate_d_per_s = AEMS_FE_RATE_D_MILD_STEEL_PER_S;
+    fm->rate_q = AEMS_FE_RATE_Q_MILD_STEEL;
     in->element_size_m = d->export_.element_size_m;
     in->gap_m = d->export_.wall_gap_m;
     in->t_end_s = d->lms.t_end_s;

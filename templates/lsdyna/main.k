@@ -26,8 +26,10 @@ $ by penalty; with 0 LS-DYNA would let the rigid bumper pass through the wall.
 $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
        0.1       1.0         1         0         1         0         1         0
 *CONTROL_SHELL
+$ crash settings: ISTUPD 1 (shell thickness follows the membrane strain), BWC 1
+$ (Belytschko-Wong-Chiang warping stiffness of the Belytschko-Tsay shells)
 $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
-      20.0         0        -1         0         2         2         1         0
+      20.0         0        -1         1         2         1         1         0
 $ history at a fixed interval of at most 0.1 ms whatever t_end (CFC 60 wants >= 10 kHz)
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
@@ -41,6 +43,16 @@ $#      dt    binary      lcur     ioopt
 *DATABASE_NODOUT
 $#      dt    binary      lcur     ioopt
 {{dt_history}}         1         0         1
+*DATABASE_SECFORC
+$ member section forces (*DATABASE_CROSS_SECTION_PLANE_ID, section id = part id)
+$#      dt    binary      lcur     ioopt
+{{dt_history}}         1         0         1
+*DATABASE_RBDOUT
+$#      dt    binary      lcur     ioopt
+{{dt_history}}         1         0         1
+*DATABASE_RCFORC
+$#      dt    binary      lcur     ioopt
+{{dt_history}}         1         0         1
 *DATABASE_HISTORY_NODE
 $ engine CG, body CG, bumper reference (aems fe reads them in this order)
 $#     id1       id2       id3
@@ -48,7 +60,7 @@ $#     id1       id2       id3
 *DATABASE_BINARY_D3PLOT
 $#      dt      lcdt      beam     npltc    psetid
 {{dt_plot}}         0         0         0         0
-{{materials}}{{parts}}{{nodes}}{{elements}}{{sets}}{{constraints}}{{masses}}*INITIAL_VELOCITY
+{{materials}}{{parts}}{{nodes}}{{elements}}{{sets}}{{cross_sections}}{{constraints}}{{masses}}*INITIAL_VELOCITY
 $#    nsid    nsidex     boxid    irigid      icid
 {{all_nodes_set}}         0         0         0         0
 $#      vx        vy        vz       vxr       vyr       vzr

@@ -29,8 +29,10 @@ $ by penalty; with 0 LS-DYNA would let the rigid bumper pass through the wall.
 $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
        0.1       1.0         1         0         1         0         1         0
 *CONTROL_SHELL
+$ crash settings: ISTUPD 1 (shell thickness follows the membrane strain), BWC 1
+$ (Belytschko-Wong-Chiang warping stiffness of the Belytschko-Tsay shells)
 $#  wrpang     esort     irnxx    istupd    theory       bwc     miter      proj
-      20.0         0        -1         0         2         2         1         0
+      20.0         0        -1         1         2         1         1         0
 $ history at a fixed interval of at most 0.1 ms whatever t_end (CFC 60 wants >= 10 kHz)
 *DATABASE_GLSTAT
 $#      dt    binary      lcur     ioopt
@@ -44,6 +46,16 @@ $#      dt    binary      lcur     ioopt
 *DATABASE_NODOUT
 $#      dt    binary      lcur     ioopt
        0.1         1         0         1
+*DATABASE_SECFORC
+$ member section forces (*DATABASE_CROSS_SECTION_PLANE_ID, section id = part id)
+$#      dt    binary      lcur     ioopt
+       0.1         1         0         1
+*DATABASE_RBDOUT
+$#      dt    binary      lcur     ioopt
+       0.1         1         0         1
+*DATABASE_RCFORC
+$#      dt    binary      lcur     ioopt
+       0.1         1         0         1
 *DATABASE_HISTORY_NODE
 $ engine CG, body CG, bumper reference (aems fe reads them in this order)
 $#     id1       id2       id3
@@ -55,7 +67,7 @@ $#      dt      lcdt      beam     npltc    psetid
 $#     mid        ro         e        pr      sigy      etan      fail      tdel
          1  7.85e-06     210.0       0.3      0.18       0.0       0.0       0.0
 $#       c         p      lcss      lcsr        vp
-       0.0       0.0         0         0       0.0
+    0.0404       5.0         0         0       0.0
 $#    eps1      eps2      eps3      eps4      eps5      eps6      eps7      eps8
        0.0       0.2       1.0       0.0       0.0       0.0       0.0       0.0
 $#     es1       es2       es3       es4       es5       es6       es7       es8
@@ -257,6 +269,18 @@ $ MEMBERS: every deformable part
 $#     sid       da1       da2       da3       da4    solver
          5       0.0       0.0       0.0       0.0
          1
+*SET_PART_LIST
+$ k1p: the part of its cross section 1
+$#     sid       da1       da2       da3       da4    solver
+        11       0.0       0.0       0.0       0.0
+         1
+*DATABASE_CROSS_SECTION_PLANE_ID
+$#    csid                                                               title
+         1k1p section force (rear element row)
+$#    psid       xct       yct       zct       xch       ych       zch    radius
+        11     326.0       0.0     350.0     426.0       0.0     350.0       0.0
+$#    xhev      yhev      zhev      lenl      lenm        id     itype
+     326.0     100.0     350.0       0.0       0.0         0         0
 *CONSTRAINED_NODAL_RIGID_BODY
 $ engine: rigid, tied to the engine-mount rings
 $#     pid       cid      nsid     pnode      iprt    drflag    rrflag
