@@ -99,6 +99,28 @@ grep -q "none.xml: error: cannot open" "$tmp/e" || fail "missing file message"
 [ $? -eq 2 ] || fail "unwritable output: exit status"
 grep -q "/proc/aems-cannot-write" "$tmp/e" || fail "unwritable output: message"
 
+# an output path too long for the system: exit 2 (the user's to fix, not an internal error),
+# and the reason stays in the message (issue 12 F12)
+long=$tmp/$(printf 'a%.0s' $(seq 1 5000))
+"$AEMS" run -o "$long" >/dev/null 2>"$tmp/e"
+rc=$?
+[ $rc -eq 2 ] || fail "5000-character -o path: exit $rc, want 2"
+grep -q "output path too long" "$tmp/e" || fail "5000-character -o path: reason lost: $(cut -c1-200 "$tmp/e")"
+"$AEMS" export --format all -o "$long" >/dev/null 2>"$tmp/e"
+rc=$?
+[ $rc -eq 2 ] || fail "export to a 5000-character path: exit $rc, want 2"
+
+# a later stage's error about a design element is reported at that element's line, also by
+# aems export (issue 12 F11): the title and the element size
+for c in title-non-ascii:7 element-size-id-overflow:49; do
+    n=${c%%:*} line=${c##*:}
+    "$AEMS" export "tests/bad-input/$n.xml" --format all -o "$tmp/exp" >/dev/null 2>"$tmp/e"
+    rc=$?
+    [ $rc -eq 2 ] || fail "export $n: exit $rc, want 2"
+    grep -q "^tests/bad-input/$n.xml:$line: error: " "$tmp/e" || fail "export $n: no FILE:$line: $(cat "$tmp/e")"
+    [ ! -e "$tmp/exp" ] || fail "export $n: created the output folder"
+done
+
 snapshot >"$tmp/after"
 cmp -s "$tmp/before" "$tmp/after" || { diff "$tmp/before" "$tmp/after"; fail "the previous run's files changed"; }
 echo "t_run_bad_input: ok"

@@ -296,6 +296,15 @@ static void test_rule1_companions(void **state)
     assert_int_equal(res.lms_runs, 3);
     assert_int_equal(res.points[0].crash_mode_dr, 1);
     assert_int_equal(res.points[1].crash_mode_dr, 2);
+    /* an unsorted list: the lookup of r + Δr sorts the axis (issue 12 F14: no n^2 search),
+     * so 1.6's partner 1.7 is still found at the end of the list and 1.5 finds 1.6 */
+    assert_int_equal(aems_sweep_grid_parse(&cfg.r, "1.6,1.5,1.7", "r", NULL), AEMS_OK);
+    if (aems_sweep_run(&cfg, &res, &err) != AEMS_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(res.lms_runs, 4); /* 3 points + a companion at 1.8 for 1.7 only */
+    assert_int_equal(res.points[0].crash_mode_dr, 1); /* 1.6 -> 1.7 (grid) is CM1 */
+    assert_int_equal(res.points[1].crash_mode_dr, 1); /* 1.5 -> 1.6 (grid) is CM1 */
+    assert_int_equal(res.points[2].crash_mode_dr, 2); /* 1.7 -> 1.8 (companion) is CM2 */
     aems_sweep_result_free(&res);
     aems_sweep_config_free(&cfg);
 }

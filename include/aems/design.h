@@ -142,6 +142,14 @@ typedef struct aems_design_crush {
     double rate_q;                 /* q (default 3.91): A&J 1986's fit to σu of mild steel */
 } aems_design_crush;
 
+/* Where the file gave an element outside <member> (its first occurrence), so that a later
+ * stage's error about, say, "title" or "element-size" is reported at that line. */
+#define AEMS_DESIGN_MAX_WHERE 64
+typedef struct aems_design_where {
+    char element[32];              /* element name ("title", "cfc", "element-size") */
+    int line;                      /* 1-based line in the design file */
+} aems_design_where;
+
 /* A whole design. Plain data, no pointers: copy it freely. */
 typedef struct aems_design {
     char title[AEMS_DESIGN_TEXT_MAX];
@@ -156,7 +164,14 @@ typedef struct aems_design {
     /* --- additive fields (issue 13) --- */
     int spring_tuning;             /* aems_design_tuning: <springs tuning="paper|crush"> */
     aems_design_crush crush;       /* <crush>: the crush check and its rate law */
+    /* --- where each element outside <member> stands (issue 12 F11); empty if built in --- */
+    aems_design_where where[AEMS_DESIGN_MAX_WHERE];
+    size_t n_where;
 } aems_design;
+
+/* The line of element `element` (outside <member>) in d's design file; 0 when unknown (built
+ * in, or not given in the file). */
+int aems_design_line_of(const aems_design *d, const char *element);
 
 /* How the LMS springs are tuned (docs/crush-model.md). */
 typedef enum aems_design_tuning {

@@ -113,6 +113,11 @@ typedef struct aems_pipeline_result {
 } aems_pipeline_result;
 
 void aems_pipeline_result_init(aems_pipeline_result *r);
+
+/* Point a stage's error about a member or a design element (err's subject) at its line of
+ * d's design file, so that it prints as FILE:LINE: error:. Returns the line, 0 when the
+ * error has no subject, the design is built in, or the element is not in the file. */
+int aems_pipeline_locate(const aems_design *d, aems_error *err);
 void aems_pipeline_result_free(aems_pipeline_result *r);
 
 /* Run every stage of the design in memory. Returns AEMS_OK when the pipeline ran to the end

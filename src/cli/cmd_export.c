@@ -168,7 +168,10 @@ int aems_cli_export(int argc, char **argv)
     aems_mesh *mesh = NULL;
     aems_fe_mass_balance mb;
     if (aems_pipeline_mesh(&in, &layout, &mesh, &mb, &err)) {
-        fprintf(stderr, "aems export: %s\n", err.message);
+        if (aems_pipeline_locate(&design_in, &err) > 0)
+            aems_error_print(stderr, &err); /* FILE:LINE: error: at the element or member */
+        else
+            fprintf(stderr, "aems export: %s\n", err.message);
         return AEMS_EXIT_INPUT;
     }
     /* every deck into a staging folder, then committed as a set (aems/io.h): a failed
@@ -208,7 +211,6 @@ int aems_cli_export(int argc, char **argv)
     aems_mesh_free(mesh);
     if (rc == AEMS_OK)
         return AEMS_EXIT_OK;
-    if (rc == AEMS_EIO || rc == AEMS_ENOMEM)
-        return AEMS_EXIT_INTERNAL;
-    return AEMS_EXIT_INPUT;
+    /* unusable input or an output folder that cannot be written: the user's to fix */
+    return rc == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
 }

@@ -89,7 +89,8 @@ int aems_cli_run(int argc, char **argv)
             fprintf(stderr, "aems run: %s (nothing in %s was changed)\n", cli_error_text(&err),
                     outdir);
         aems_pipeline_result_free(&res);
-        return rc == AEMS_EIO ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
+        /* an output folder that cannot be written (or named) is the user's to fix */
+        return rc == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
     }
     printf("aems run: %s (%s)\n", design.title, design.source);
     for (int s = 0; s < AEMS_STAGE_COUNT; s++)

@@ -255,10 +255,10 @@ int aems_cli_sweep(int argc, char **argv)
         if (aems_sweep_write_csv_stream(&res, csv_fp, &err) != AEMS_OK) {
             aems_atomic_abort(af);
             fprintf(stderr, "aems sweep: %s: %s\n", csv, err.message);
-            rc = AEMS_EXIT_INTERNAL;
+            rc = AEMS_EXIT_INPUT; /* a CSV that cannot be written: the user's to fix */
         } else if (aems_atomic_commit(af, &err) != AEMS_OK) {
             fprintf(stderr, "aems sweep: %s\n", err.message);
-            rc = AEMS_EXIT_INTERNAL;
+            rc = AEMS_EXIT_INPUT;
         }
     }
     if (json) {

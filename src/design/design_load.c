@@ -375,6 +375,24 @@ static int in_range(double v, range_kind r)
     }
 }
 
+/* The largest value a quantity of dimension dim may have in SI, so that no accepted number
+ * overflows a later stage (a deck's fixed-width field, a float-to-int cast, a mass balance):
+ * generous bounds for a road vehicle's front structure, not design limits. Ratios have none
+ * (r, gamma, rho of a study may be anything positive). Issue 12 F12. */
+static double dim_ceiling(aems_dim dim, const char **why)
+{
+    switch (dim) {
+    case AEMS_DIM_LENGTH: *why = "100 m (a front structure is about a metre long)"; return 100.0;
+    case AEMS_DIM_MASS: *why = "1e6 kg (a heavy truck is 4e4 kg)"; return 1e6;
+    case AEMS_DIM_SPEED: *why = "1000 m/s (crash tests run at about 15 m/s)"; return 1000.0;
+    case AEMS_DIM_TIME: *why = "1000 s (a crash lasts about 0.1 s)"; return 1000.0;
+    case AEMS_DIM_STRESS: *why = "1e12 Pa (steels yield below 2e9 Pa)"; return 1e12;
+    case AEMS_DIM_DENSITY: *why = "1e5 kg/m^3 (steel is 7850 kg/m^3)"; return 1e5;
+    case AEMS_DIM_ACCEL: *why = "1e7 m/s^2 (about 1e6 g)"; return 1e7;
+    default: *why = ""; return INFINITY;
+    }
+}
+
 /* The unit attribute of element n, checked against dimension dim. Returns 1 and sets *unit
  * (NULL: no attribute, allowed for ratios) or 0 after recording an error. */
 typedef struct unit_ref {
@@ -440,6 +458,13 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
         free(text);
         return -1;
     }
+    const char *why;
+    if (fabs(si) > dim_ceiling(dim, &why)) {
+        diag_el(L, n, "element '%s': %s%s%s is too large: a %s may be at most %s", name, text,
+                u.unit ? " " : "", u.unit ? u.unit : "", aems_dim_name(dim), why);
+        free(text);
+        return -1;
+    }
     free(text);
     *out = si;
     return 1;
@@ -473,7 +498,11 @@ static int parse_list(const char *s, aems_dim dim, const unit_ref *u, double *ou
         if (end == s || (*end && !is_blank(*end)) || !isfinite(v) ||
             (errno == ERANGE && fabs(v) > 1.0) || n >= max)
             return -1;
-        out[n++] = si_of(dim, u, v);
+        const char *why;
+        double si = si_of(dim, u, v);
+        if (!isfinite(si) || fabs(si) > dim_ceiling(dim, &why))
+            return -1;
+        out[n++] = si;
         s = end;
     }
     return (int)n;
@@ -1077,6 +1106,33 @@ static void sort_by_line(aems_design_diags *d)
     }
 }
 
+/* Record where each element outside <member> stands (first occurrence of each name), for
+ * aems_design_line_of: depth first, so that a parent comes before its children. */
+static void record_where(xmlNodePtr n, aems_design *d)
+{
+    for (; n; n = n->next) {
+        if (n->type != XML_ELEMENT_NODE || strcmp((const char *)n->name, "member") == 0)
+            continue;
+        const char *name = (const char *)n->name;
+        int seen = strlen(name) >= sizeof d->where[0].element;
+        for (size_t i = 0; i < d->n_where && !seen; i++)
+            seen = strcmp(d->where[i].element, name) == 0;
+        if (!seen && d->n_where < AEMS_DESIGN_MAX_WHERE) {
+            snprintf(d->where[d->n_where].element, sizeof d->where[0].element, "%s", name);
+            d->where[d->n_where++].line = line_of(n);
+        }
+        record_where(n->children, d);
+    }
+}
+
+int aems_design_line_of(const aems_design *d, const char *element)
+{
+    for (size_t i = 0; element && i < d->n_where; i++)
+        if (strcmp(d->where[i].element, element) == 0)
+            return d->where[i].line;
+    return 0;
+}
+
 /* The first error of the file as err: its message, the file, the line and the element. */
 static void first_error_to(const loader *L, aems_error *err, int code)
 {
@@ -1139,6 +1195,63 @@ static int lone_cr_to_lf(const char *data, size_t len, char **out)
     return 0;
 }
 
+/* Most attributes one element of a design file may carry: the schema's elements have at most
+ * seven (a DOE <factor>), and libxml2's check for duplicate
+ * attributes is quadratic in their number (100 000 attributes: ~55 s). Issue 12 F06. */
+#define DESIGN_MAX_ATTRIBUTES 64
+
+/* The line of the first start tag with more than `max` attributes, or 0: one linear pass
+ * that counts the '=' outside quotes of each tag and skips comments, CDATA sections,
+ * processing instructions and declarations (a DOCTYPE is refused later anyway). Not a
+ * parser: an ill-formed file is left to libxml2, which reports it properly. */
+static int line_of_attribute_flood(const char *s, size_t len, int max)
+{
+    int line = 1;
+    for (size_t i = 0; i < len; i++) {
+        if (s[i] == '\n')
+            line++;
+        if (s[i] != '<' || i + 1 >= len)
+            continue;
+        const char *end_mark = NULL; /* what closes a non-tag construct */
+        if (len - i >= 4 && memcmp(s + i, "<!--", 4) == 0)
+            end_mark = "-->";
+        else if (len - i >= 9 && memcmp(s + i, "<![CDATA[", 9) == 0)
+            end_mark = "]]>";
+        else if (s[i + 1] == '?')
+            end_mark = "?>";
+        else if (s[i + 1] == '!' || s[i + 1] == '/')
+            end_mark = ">";
+        if (end_mark) {
+            size_t m = strlen(end_mark);
+            for (i++; i < len && !(len - i >= m && memcmp(s + i, end_mark, m) == 0); i++)
+                if (s[i] == '\n')
+                    line++;
+            i += m - 1;
+            continue;
+        }
+        int tag_line = line, n_attr = 0;
+        char quote = 0;
+        for (i++; i < len; i++) {
+            if (s[i] == '\n')
+                line++;
+            if (quote) {
+                if (s[i] == quote)
+                    quote = 0;
+            } else if (s[i] == '"' || s[i] == '\'') {
+                quote = s[i];
+            } else if (s[i] == '=') {
+                if (++n_attr > max)
+                    return tag_line;
+            } else if (s[i] == '>' || s[i] == '<') {
+                break;
+            }
+        }
+        if (i < len && s[i] == '<')
+            i--; /* a new tag starts here: look at it again */
+    }
+    return 0;
+}
+
 int aems_design_load_memory(const char *name, const char *data, size_t len, aems_design *d,
                             aems_design_diags *diags, aems_error *err)
 {
@@ -1167,6 +1280,14 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
         return file_error(err, AEMS_ENOMEM, L.file, "out of memory");
     if (lf)
         text = lf;
+    int flood = line_of_attribute_flood(text, len, DESIGN_MAX_ATTRIBUTES);
+    if (flood) {
+        free(lf);
+        diag(&L, flood, "an element with more than %d attributes (no element of a design file "
+             "has more than 7): the file is not a design file", DESIGN_MAX_ATTRIBUTES);
+        first_error_to(&L, err, AEMS_EPARSE);
+        return AEMS_EPARSE;
+    }
     xmlInitParser();
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) {
@@ -1207,6 +1328,7 @@ int aems_design_load_memory(const char *name, const char *data, size_t len, aems
             strcmp((const char *)root->name, "aems-design") == 0 &&
             attr_of(&L, root, "version", version, sizeof version) && strcmp(version, "1") == 0) {
             L.root_line = line_of(root);
+            record_where(root, d);
             read_design(&L, root, d);
             check_sizes(&L, root, d);
             check_tubes(&L, d);

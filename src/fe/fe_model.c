@@ -92,10 +92,12 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
     if (!positive(in->v0_m_per_s))
         return aems_error_set(err, AEMS_EINVAL, "v0_m_per_s = %g: the impact speed must be > 0",
                               in->v0_m_per_s);
-    if (!positive(in->element_size_m) || in->element_size_m < 1e-4)
-        return aems_error_set(err, AEMS_EINVAL,
-                              "element_size_m = %g must be at least 1e-4 m (0.1 mm)",
-                              in->element_size_m);
+    if (!positive(in->element_size_m) || in->element_size_m < 1e-4) {
+        aems_error_set(err, AEMS_EINVAL, "element size %g m: must be at least 1e-4 m (0.1 mm)",
+                       in->element_size_m);
+        aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "element-size", NULL);
+        return AEMS_EINVAL;
+    }
     if (!isfinite(in->gap_m) || in->gap_m < 0)
         return aems_error_set(err, AEMS_EINVAL, "gap_m = %g must be >= 0", in->gap_m);
     if (!positive(in->t_end_s))
@@ -103,8 +105,13 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
     if (in->units < AEMS_UNITS_DEFAULT || in->units > AEMS_UNITS_MM_S_TONNE)
         return aems_error_set(err, AEMS_EINVAL, "units = %d is not a unit system", (int)in->units);
     for (const char *c = in->title; *c; c++)
-        if (*c < 32 || *c > 126)
-            return aems_error_set(err, AEMS_EINVAL, "title: only printable ASCII is allowed");
+        if (*c < 32 || *c > 126) {
+            aems_error_set(err, AEMS_EINVAL, "title: character %zu (byte 0x%02x) is not "
+                           "printable ASCII, which is all a deck title may hold",
+                           (size_t)(c - in->title) + 1, (unsigned)(unsigned char)*c);
+            aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "title", NULL);
+            return AEMS_EINVAL;
+        }
     if (in->n_members < 1 || in->n_members > AEMS_FE_MAX_MEMBERS)
         return aems_error_set(err, AEMS_EINVAL, "n_members = %zu must be in 1..%d",
                               in->n_members, AEMS_FE_MAX_MEMBERS);

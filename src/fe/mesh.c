@@ -301,10 +301,12 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
     if (elem - 1 > AEMS_MESH_MAX_ID || node + AEMS_REF_COUNT > AEMS_MESH_MAX_ID) {
         long ne = elem - 1, nn = node - 1;
         free(m);
-        return aems_error_set(err, AEMS_EINVAL,
-                              "element size %g m gives %ld shells and %ld nodes; ids must stay "
-                              "below %ld (8 digits): use a larger element size", size, ne, nn,
-                              (long)AEMS_MESH_MAX_ID);
+        aems_error_set(err, AEMS_EINVAL,
+                       "element size %g m gives %ld shells and %ld nodes; ids must stay below "
+                       "%ld (8 digits): use a larger element size", size, ne, nn,
+                       (long)AEMS_MESH_MAX_ID);
+        aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "element-size", NULL);
+        return AEMS_EINVAL;
     }
     m->n_shell_nodes = node - 1;
     m->n_elems = elem - 1;

@@ -190,10 +190,17 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     return AEMS_OK;
 }
 
-/* Point a stage's error about a member (its subject) at that member's <member> line of the
- * design file; returns the line (0: not a member, built in, or not in the design). */
-static int locate_member(const aems_design *d, aems_error *e)
+/* Point a stage's error about a member or a design element (its subject) at that member's
+ * <member> line or that element's line of the design file; returns the line (0: no subject,
+ * built in, or not in the design). */
+int aems_pipeline_locate(const aems_design *d, aems_error *e)
 {
+    if (e->subject_kind == AEMS_SUBJECT_ELEMENT) {
+        int line = aems_design_line_of(d, e->subject);
+        if (line > 0)
+            aems_error_locate(e, d->source, line);
+        return line;
+    }
     if (e->subject_kind != AEMS_SUBJECT_MEMBER)
         return 0;
     for (size_t i = 0; i < d->columns.n_members; i++) {
@@ -207,7 +214,6 @@ static int locate_member(const aems_design *d, aems_error *e)
 }
 
 /* Stage 6: the implicit shell mesh on the design's layout and the mass balance (Table 3). */
-static int locate_member(const aems_design *d, aems_error *e);
 
 static int build_mesh(aems_pipeline_result *r, aems_error *err)
 {
@@ -219,12 +225,12 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     if (rc == AEMS_OK)
         rc = aems_pipeline_mesh(&r->fe_in, &layout, &r->mesh, &r->mass, &e);
     if (rc != AEMS_OK) {
-        r->error_line = locate_member(&r->design, &e); /* a member the layout cannot take */
+        r->error_line = aems_pipeline_locate(&r->design, &e); /* a member the layout cannot take */
         stage_set(r, AEMS_STAGE_MESH, AEMS_STAGE_FAILED, "%s", e.message);
         stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_BLOCKED, "not written: the mesh failed");
         r->verdict_pass = 0;
         snprintf(r->verdict, sizeof r->verdict, "FAIL: FE model: %.900s", e.message);
-        r->error_line = locate_member(&r->design, &e); /* a member too short to mesh */
+        r->error_line = aems_pipeline_locate(&r->design, &e); /* a member too short to mesh */
         if (err)
             *err = e;
         return rc;
@@ -243,6 +249,15 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
     int rc = aems_design_check(d, err);
     if (rc != AEMS_OK)
         return rc;
+    /* the CFC class is used on the 10 kHz record by the sweep and the single run: refuse a
+     * class the record cannot carry at the <cfc> line, before any run */
+    aems_cfc_coeffs cfc;
+    rc = aems_cfc_coeffs_compute(d->sweep.criteria.cfc_hz, 1e-4, &cfc, err);
+    if (rc != AEMS_OK) {
+        aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "cfc", NULL);
+        aems_pipeline_locate(d, err);
+        return rc;
+    }
     r->design = *d;
     aems_design *run = &r->design;
     for (int s = 0; s < AEMS_STAGE_COUNT; s++)
@@ -368,7 +383,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
     if (rc == AEMS_EINVAL) {
         /* unusable (e.g. a section that cannot carry its load): at the member's line */
         stage_set(r, AEMS_STAGE_COLUMNS, AEMS_STAGE_FAILED, "%s", cerr.message);
-        r->error_line = locate_member(run, &cerr);
+        r->error_line = aems_pipeline_locate(run, &cerr);
         if (err)
             *err = cerr;
         return rc;
@@ -378,7 +393,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         stage_set(r, AEMS_STAGE_COLUMNS, AEMS_STAGE_FAILED, "%s", cerr.message);
         r->verdict_pass = 0;
         snprintf(r->verdict, sizeof r->verdict, "FAIL: %.900s", cerr.message);
-        r->error_line = locate_member(run, &cerr);
+        r->error_line = aems_pipeline_locate(run, &cerr);
         if (err)
             *err = cerr;
         return rc;
@@ -409,7 +424,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
         }
         if (!r->columns.all_intermediate) {
             /* a slender member would buckle globally (eq. 23): not a design to mesh */
-            r->error_line = locate_member(run, &v);
+            r->error_line = aems_pipeline_locate(run, &v);
             if (err)
                 *err = v;
             return AEMS_EDESIGN;

@@ -244,6 +244,56 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* One r value and its position on the axis, for the sorted lookup below. */
+typedef struct r_entry {
+    double v;
+    long i;
+} r_entry;
+
+static int r_entry_cmp(const void *a, const void *b)
+{
+    const r_entry *x = a, *y = b;
+    if (x->v != y->v)
+        return x->v < y->v ? -1 : 1;
+    return x->i < y->i ? -1 : (x->i > y->i);
+}
+
+/* For each r on the axis, the index of the grid value equal to r + dr (relative 1e-9), or -1;
+ * where several match, the last on the axis. Sorted once and searched by bisection, so a
+ * 10^6-value axis costs n log n, not n^2 (issue 12 F14). Returns AEMS_ENOMEM or AEMS_OK. */
+static int find_r_plus_dr(const axis *r, double dr, long *out)
+{
+    for (size_t i = 0; i < r->n; i++)
+        out[i] = -1;
+    if (!(dr > 0.0) || r->n == 0)
+        return AEMS_OK;
+    r_entry *e = malloc(r->n * sizeof *e);
+    if (!e)
+        return AEMS_ENOMEM;
+    for (size_t i = 0; i < r->n; i++) {
+        e[i].v = axis_value(r, i);
+        e[i].i = (long)i;
+    }
+    qsort(e, r->n, sizeof *e, r_entry_cmp);
+    for (size_t i = 0; i < r->n; i++) {
+        double target = axis_value(r, i) + dr;
+        double tol = 1e-9 * fmax(1.0, fabs(target));
+        size_t lo = 0, hi = r->n; /* first entry with v >= target - tol */
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (e[mid].v < target - tol)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        for (size_t k = lo; k < r->n && e[k].v <= target + tol; k++)
+            if (e[k].i > out[i])
+                out[i] = e[k].i;
+    }
+    free(e);
+    return AEMS_OK;
+}
+
 /* Refuse a configuration the runs cannot honour, naming the axis and value. */
 static int check_config(const aems_sweep_config *cfg, aems_error *err)
 {
@@ -325,12 +375,12 @@ int aems_sweep_run(const aems_sweep_config *cfg, aems_sweep_result *res, aems_er
     }
     /* where r + dr is itself a grid value (Δr a multiple of the step), that point's run
      * decides rule 1; otherwise a companion run does */
-    for (size_t i = 0; i < x.r.n; i++) {
-        double target = axis_value(&x.r, i) + cfg->rules.dr;
-        x.r_plus_dr[i] = -1;
-        for (size_t j = 0; j < x.r.n && cfg->rules.dr > 0.0; j++)
-            if (fabs(axis_value(&x.r, j) - target) <= 1e-9 * fmax(1.0, fabs(target)))
-                x.r_plus_dr[i] = (long)j;
+    rc = find_r_plus_dr(&x.r, cfg->rules.dr, x.r_plus_dr);
+    if (rc != AEMS_OK) {
+        free(x.r_plus_dr);
+        free(x.companions);
+        aems_sweep_result_free(res);
+        return aems_error_set(err, AEMS_ENOMEM, "sweep: out of memory");
     }
     const aems_pool_ops ops = {thread_init, thread_fini, run_point};
     double t0 = now_s();
