@@ -165,14 +165,13 @@ static void test_size_limits_at_their_line(void **state)
     assert_diag(&g, 15, "element 'history-interval': 1e-9 s gives 1e+08 samples over t-end = 0.1 s");
     assert_diag(&g, 15, "at least 1e-08 s");
     assert_sorted_count(&g, 1);
-    /* t-end 2000 s: 2e7 samples at 10 kHz */
+    /* t-end 2000 s: past the 1000 s a time may have (it would mean 2e7 samples at 10 kHz) */
     s = variant("  <energy><r>1.6</r><gamma>1.2</gamma></energy>\n",
                 "  <energy><r>1.6</r><gamma>1.2</gamma></energy>\n"
                 "  <simulation><t-end unit=\"s\">2000</t-end></simulation>\n", "");
     assert_int_equal(load_text(s, &d, &g, &e), AEMS_EPARSE);
     free(s);
-    assert_diag(&g, 10, "element 't-end': 2000 s gives 2e+07 samples of the 10 kHz");
-    assert_diag(&g, 10, "give at most 1000 s");
+    assert_diag(&g, 10, "element 't-end': 2000 s is too large: a time may be at most 1000 s");
     assert_sorted_count(&g, 1);
     /* 1000 r x 1000 gamma x 11 rho = 1.1e7 points; <sweep> on line 10 */
     s = variant("  <energy><r>1.6</r><gamma>1.2</gamma></energy>\n",

@@ -292,9 +292,12 @@ static void test_design_layout_mismatch(void **state)
         in.member[i].b_m = in.member[i].h_m = 0.5;
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
     assert_non_null(strstr(errtext(&err), "larger element size"));
+    assert_int_equal(err.subject_kind, AEMS_SUBJECT_ELEMENT); /* located at <element-size> */
+    assert_string_equal(err.subject, "element-size");
     in.element_size_m = 1e-5;
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);
-    assert_non_null(strstr(errtext(&err), "element_size_m"));
+    assert_non_null(strstr(errtext(&err), "element size 1e-05 m: must be at least 1e-4 m"));
+    assert_string_equal(err.subject, "element-size");
     aems_fe_input_default(&in);
     in.member[0].t_m = 0.05; /* thicker than half the section */
     assert_int_equal(aems_mesh_build(&in, &l, &m, &err), AEMS_EINVAL);

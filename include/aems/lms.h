@@ -195,6 +195,13 @@ typedef struct aems_lms_options {
                              * have been in Z2 or Z3 (the crush tuning's closing speeds need
                              * no more); the result then covers [0, that event] only, its
                              * metrics are of that part. 0 (default): run to t_end. */
+    /* --- additive fields (issue 12 F13) --- */
+    /* Non-NULL (with record_history): each history sample is handed to history_sink as it
+     * is made instead of being kept in the result (n_history stays 0), so a long history
+     * costs no memory (`aems lms --csv` streams its rows). A non-zero return stops the run
+     * with AEMS_EIO. NULL (default): samples are kept. */
+    int (*history_sink)(const aems_lms_sample *s, void *user);
+    void *history_sink_user;
 } aems_lms_options;
 
 /* rtol 1e-10 (the energy balance then closes to ~1e-9), atol_scale 1, output_dt 1e-4 s
@@ -244,6 +251,11 @@ int aems_lms_simulate(const aems_lms_case *c, const aems_lms_options *o, aems_lm
  * mode2, event; numbers %.10g. The one writer of lms_history.csv (aems run) and of
  * `aems lms --csv` (docs/lms-model.md). AEMS_EIO when fp reports a write error. */
 int aems_lms_history_write_csv(const aems_lms_result *r, FILE *fp, aems_error *err);
+
+/* Its header line and one sample's row, for a history streamed through
+ * aems_lms_options.history_sink (`aems lms --csv`): the same bytes as the whole writer. */
+void aems_lms_history_write_csv_header(FILE *fp);
+void aems_lms_history_write_csv_row(FILE *fp, const aems_lms_sample *s);
 
 #ifdef __cplusplus
 }

@@ -17,6 +17,7 @@
 
 #include <stddef.h>
 
+#include "aems/budget.h"
 #include "aems/column.h"
 #include "aems/crush.h"
 #include "aems/design.h"
@@ -142,6 +143,26 @@ void aems_pipeline_column_input(const aems_design *d, const aems_lms_tuning *t,
  * t_end and deck units. AEMS_EINVAL for an unknown unit system. */
 int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
                            const aems_column_result *c, aems_fe_input *in, aems_error *err);
+
+/* What `aems run` of design d needs (aems/budget.h): the sweep when the design sweeps, then
+ * the single run with its held history and 10 kHz record. Check it with aems_budget_check
+ * before aems_pipeline_compute. AEMS_EINVAL when the sweep's grids cannot be built. */
+int aems_pipeline_estimate(const aems_design *d, aems_budget_estimate *e, aems_error *err);
+
+/* aems_budget_check of design d's estimate e, with the error put at the design element
+ * that drives it (FILE:LINE: the <history-interval> when the held history dominates the
+ * memory, else the <sweep> of a swept design, else <t-end>). */
+int aems_pipeline_budget_check_design(const aems_design *d, const aems_budget_estimate *e,
+                                      const aems_budget *b, aems_error *err);
+
+/* The same for `aems lms` (one run of case c with options o; streamed: its history goes to
+ * a file as it is made) and `aems sweep` (cfg), and the check of an estimate against a
+ * budget (aems_budget_check) before the command runs. */
+void aems_pipeline_estimate_lms(const aems_lms_case *c, const aems_lms_options *o, int crush,
+                                int streamed, aems_budget_estimate *e);
+void aems_pipeline_estimate_sweep(const aems_sweep_config *cfg, aems_budget_estimate *e);
+int aems_pipeline_budget_check(const aems_budget_estimate *e, const aems_budget *b,
+                               aems_error *err);
 
 /* The sweep configuration of a design: the case as base, one grid per swept axis, the
  * criteria as rules, the integration options. The grids are allocated: release them with

@@ -128,6 +128,24 @@ void cli_note_swept(const char *cmd, const struct aems_design *d);
 enum { AEMS_TUNING_PAPER = 0, AEMS_TUNING_CRUSH = 1 };
 int cli_parse_tuning(const char *opt, const char *val, int *tuning);
 
+struct aems_budget;
+struct aems_budget_estimate;
+
+/* --max-memory SIZE and --max-time TIME of run, lms and sweep (aems/budget.h): the option
+ * table entries (keys key_memory, key_time) and their parser into *b, printing a message
+ * naming the option on failure (returns -1). */
+#define CLI_BUDGET_OPTIONS(key_memory, key_time)                                           \
+    {"max-memory", key_memory, 0, "SIZE",                                                  \
+     "refuse a run estimated to need more memory: 512M, 2G (default), none"},              \
+    {"max-time", key_time, 0, "TIME",                                                      \
+     "refuse a run estimated to take longer: 90s, 30min, 1h (default), none"}
+int cli_parse_budget(const char *opt, const char *val, int is_time, struct aems_budget *b);
+
+/* Check estimate e against b before a run: 0, or -1 after printing "aems CMD: WHAT: the
+ * message" (the estimate, what drives it, the option that raises the limit). */
+int cli_check_budget(const char *cmd, const char *what, const struct aems_budget_estimate *e,
+                     const struct aems_budget *b);
+
 /* The crush tuning of case `c` with the columns `in` (the design `d` gives the LMS options):
  * prints "WHO: error: ..." and returns -1 when it cannot be done. */
 struct aems_crush_tuned;

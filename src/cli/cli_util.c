@@ -280,6 +280,29 @@ void cli_note_swept(const char *cmd, const aems_design *d)
                 d->lms.r, d->lms.gamma);
 }
 
+int cli_parse_budget(const char *opt, const char *val, int is_time, aems_budget *b)
+{
+    int rc = is_time ? aems_budget_time_parse(val, &b->wall_s)
+                     : aems_budget_memory_parse(val, &b->memory_bytes);
+    if (rc != 0)
+        fprintf(stderr, "aems: %s: '%s' is not a %s: %s\n", opt, val ? val : "",
+                is_time ? "duration" : "memory size",
+                is_time ? "a number > 0 with s, min or h (90s, 30min, 1h), or none"
+                        : "a number > 0 with K, M, G or T (512M, 2G), or none");
+    return rc;
+}
+
+int cli_check_budget(const char *cmd, const char *what, const aems_budget_estimate *e,
+                     const aems_budget *b)
+{
+    aems_error err;
+    aems_error_clear(&err);
+    if (aems_pipeline_budget_check(e, b, &err) == AEMS_OK)
+        return 0;
+    fprintf(stderr, "aems %s: %s: %s\n", cmd, what, err.message);
+    return -1;
+}
+
 int cli_parse_tuning(const char *opt, const char *val, int *tuning)
 {
     if (val && !strcmp(val, "paper"))

@@ -17,7 +17,7 @@
 
 enum {
     OPT_R = 1, OPT_GAMMA, OPT_V0, OPT_RHO, OPT_M1, OPT_LC1, OPT_LC2, OPT_E, OPT_T_END,
-    OPT_RTOL, OPT_METHOD, OPT_DT, OPT_TUNING, OPT_JSON, OPT_CSV
+    OPT_RTOL, OPT_METHOD, OPT_DT, OPT_TUNING, OPT_JSON, OPT_CSV, OPT_MAX_MEMORY, OPT_MAX_TIME
 };
 
 static const cli_option options[] = {
@@ -40,6 +40,7 @@ static const cli_option options[] = {
      "the design's tubes (built-in: Table 5 geometry), docs/crush-model.md"},
     {"json", OPT_JSON, 0, NULL, "print one JSON object instead of the summary"},
     {"csv", OPT_CSV, 0, "FILE", "write the time history (t, x, v, a, F, energies, modes) as CSV"},
+    CLI_BUDGET_OPTIONS(OPT_MAX_MEMORY, OPT_MAX_TIME),
     {0},
 };
 
@@ -131,21 +132,14 @@ static void print_summary(const aems_lms_case *c, const aems_lms_result *r)
     }
 }
 
-/* The time history as CSV at path, atomically, by the LMS stage's one writer (the columns
- * of lms_history.csv). */
-static int write_csv(const char *path, const aems_lms_result *r, aems_error *err)
+/* The LMS history sink of --csv: each sample is written as it is made by the LMS stage's one
+ * CSV writer (the columns of lms_history.csv), so a history of 10^7 samples costs no memory
+ * (issue 12 F13). Non-zero when the stream failed. */
+static int write_csv_row(const aems_lms_sample *p, void *user)
 {
-    aems_atomic_file *f;
-    FILE *fp;
-    int rc = aems_atomic_open(path, &f, &fp, err);
-    if (rc != AEMS_OK)
-        return rc;
-    rc = aems_lms_history_write_csv(r, fp, err);
-    if (rc != AEMS_OK) {
-        aems_atomic_abort(f);
-        return rc;
-    }
-    return aems_atomic_commit(f, err);
+    FILE *fp = user;
+    aems_lms_history_write_csv_row(fp, p);
+    return ferror(fp) ? -1 : 0;
 }
 
 int aems_cli_lms(int argc, char **argv)
@@ -162,6 +156,8 @@ int aems_cli_lms(int argc, char **argv)
         return early;
     /* the design's (or the built-in) case and options first, the options on top */
     aems_lms_options_default(&opt);
+    aems_budget budget;
+    aems_budget_default(&budget);
     c = d.lms;
     tuning = d.spring_tuning;
     opt.rtol = d.lms_options.rtol;
@@ -172,6 +168,11 @@ int aems_cli_lms(int argc, char **argv)
         switch (a.opt[i].key) {
         case OPT_JSON: json = 1; continue;
         case OPT_CSV: csv = v; continue;
+        case OPT_MAX_MEMORY:
+        case OPT_MAX_TIME:
+            if (cli_parse_budget(name, v, a.opt[i].key == OPT_MAX_TIME, &budget) != 0)
+                return AEMS_EXIT_INPUT;
+            continue;
         case OPT_TUNING:
             if (cli_parse_tuning(name, v, &tuning) != 0)
                 return AEMS_EXIT_INPUT;
@@ -205,16 +206,37 @@ int aems_cli_lms(int argc, char **argv)
         c = tuned.lms;
     }
     opt.record_history = csv != NULL;
+    /* estimated memory and time refused past the budget before the run (the CSV streams) */
+    aems_budget_estimate need;
+    aems_pipeline_estimate_lms(&c, &opt, tuning == AEMS_TUNING_CRUSH, csv != NULL, &need);
+    if (cli_check_budget("lms", "the case", &need, &budget) != 0)
+        return AEMS_EXIT_INPUT;
+    /* the CSV is written row by row as the run makes its samples, into a temporary file
+     * renamed over FILE only when the run and the writes succeeded */
+    aems_atomic_file *af = NULL;
+    FILE *csv_fp = NULL;
+    if (csv) {
+        if (aems_atomic_open(csv, &af, &csv_fp, &err) != AEMS_OK) {
+            fprintf(stderr, "aems lms: %s\n", err.message);
+            return AEMS_EXIT_INPUT;
+        }
+        aems_lms_history_write_csv_header(csv_fp);
+        opt.history_sink = write_csv_row;
+        opt.history_sink_user = csv_fp;
+    }
     aems_lms_result r;
     aems_lms_result_init(&r);
     int rc = aems_pipeline_lms(&c, &opt, &r, &err);
     if (rc != AEMS_OK) {
-        fprintf(stderr, "aems lms: %s\n", err.message);
+        if (af)
+            aems_atomic_abort(af);
+        fprintf(stderr, "aems lms: %s%s%s\n", rc == AEMS_EIO && csv ? csv : "",
+                rc == AEMS_EIO && csv ? ": cannot write: " : "", err.message);
         aems_lms_result_free(&r);
-        return rc == AEMS_EINVAL ? AEMS_EXIT_INPUT : AEMS_EXIT_INTERNAL;
+        return rc == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
     }
     int exit_code = AEMS_EXIT_OK;
-    if (csv && write_csv(csv, &r, &err) != AEMS_OK) {
+    if (af && aems_atomic_commit(af, &err) != AEMS_OK) {
         fprintf(stderr, "aems lms: %s\n", err.message);
         exit_code = AEMS_EXIT_INPUT;
     }

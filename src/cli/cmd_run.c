@@ -9,13 +9,14 @@
 #include "aems/pipeline.h"
 #include "cli.h"
 
-enum { OPT_OUTPUT = 'o', OPT_TUNING = 1 };
+enum { OPT_OUTPUT = 'o', OPT_TUNING = 1, OPT_MAX_MEMORY, OPT_MAX_TIME };
 
 static const cli_option options[] = {
     {"output", OPT_OUTPUT, 'o', "OUTDIR", "output folder (default aems-out)"},
     {"tuning", OPT_TUNING, 0, "T",
      "LMS springs: paper (F̄s = F̄p/s) or crush (the tubes' envelopes);\n"
      "default: <springs tuning=\"...\"> of the design, else paper"},
+    CLI_BUDGET_OPTIONS(OPT_MAX_MEMORY, OPT_MAX_TIME),
     {0},
 };
 
@@ -38,15 +39,36 @@ int aems_cli_run(int argc, char **argv)
     if (early >= 0)
         return early;
     int tuning = -1; /* -1: the design file's */
+    aems_budget budget;
+    aems_budget_default(&budget);
     for (int i = 0; i < a.n_opts; i++) {
-        if (a.opt[i].key == OPT_OUTPUT)
+        int key = a.opt[i].key;
+        if (key == OPT_OUTPUT)
             outdir = a.opt[i].value;
-        else if (a.opt[i].key == OPT_TUNING &&
+        else if (key == OPT_TUNING &&
                  cli_parse_tuning(a.opt[i].name, a.opt[i].value, &tuning) != 0)
+            return AEMS_EXIT_INPUT;
+        else if ((key == OPT_MAX_MEMORY || key == OPT_MAX_TIME) &&
+                 cli_parse_budget(a.opt[i].name, a.opt[i].value, key == OPT_MAX_TIME,
+                                  &budget) != 0)
             return AEMS_EXIT_INPUT;
     }
     if (tuning >= 0)
         design.spring_tuning = tuning;
+    /* the run's memory and time estimated from its sizes, refused past the budget before
+     * anything runs (docs/reliability.md, Budget) */
+    aems_budget_estimate need;
+    aems_error berr;
+    aems_error_clear(&berr);
+    if (aems_pipeline_estimate(&design, &need, &berr) == AEMS_OK &&
+        aems_pipeline_budget_check_design(&design, &need, &budget, &berr) != AEMS_OK) {
+        if (berr.line > 0)
+            aems_error_print(stderr, &berr); /* FILE:LINE: error: at the element */
+        else
+            fprintf(stderr, "aems run: %s: %s\n", design.source, berr.message);
+        fprintf(stderr, "aems run: nothing in %s was changed\n", outdir);
+        return AEMS_EXIT_INPUT;
+    }
     static aems_pipeline_result res;
     aems_pipeline_result_init(&res);
     aems_error err;

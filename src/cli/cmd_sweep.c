@@ -15,7 +15,8 @@
 enum {
     OPT_R = 1, OPT_GAMMA, OPT_RHO, OPT_V0, OPT_M1, OPT_LC1, OPT_LC2, OPT_E, OPT_T_END,
     OPT_RTOL, OPT_METHOD, OPT_TUNING, OPT_DR, OPT_K1_CRUSH_MAX, OPT_ALLOW_K1_FULL, OPT_MAX_IMPACT_LOSS,
-    OPT_MAX_KE_END, OPT_MAX_CFC_G, OPT_MAX_OLC_G, OPT_OLC_CFC, OPT_CSV, OPT_JSON, OPT_MAP, OPT_THREADS
+    OPT_MAX_KE_END, OPT_MAX_CFC_G, OPT_MAX_OLC_G, OPT_OLC_CFC, OPT_CSV, OPT_JSON, OPT_MAP, OPT_THREADS,
+    OPT_MAX_MEMORY, OPT_MAX_TIME
 };
 
 static const cli_option options[] = {
@@ -55,6 +56,7 @@ static const cli_option options[] = {
      "feasible, mode_change, reason, rule_fail_count)"},
     {"map", OPT_MAP, 0, NULL, "print the crash-mode map (default without --json)"},
     {"threads", OPT_THREADS, 0, "N", "worker threads (default: one per core)"},
+    CLI_BUDGET_OPTIONS(OPT_MAX_MEMORY, OPT_MAX_TIME),
     {0},
 };
 
@@ -159,6 +161,8 @@ int aems_cli_sweep(int argc, char **argv)
         return early;
     static aems_column_input crush_columns;
     int tuning = d.spring_tuning;
+    aems_budget budget;
+    aems_budget_default(&budget);
     if (design_file) {
         /* the design file's case, grids and criteria first, the options on top */
         if (aems_pipeline_sweep_config(&d, &cfg, &err) != AEMS_OK) {
@@ -184,6 +188,11 @@ int aems_cli_sweep(int argc, char **argv)
             continue;
         case OPT_METHOD:
             if (cli_parse_method(name, v, &cfg.lms.method))
+                goto out;
+            continue;
+        case OPT_MAX_MEMORY:
+        case OPT_MAX_TIME:
+            if (cli_parse_budget(name, v, a.opt[i].key == OPT_MAX_TIME, &budget))
                 goto out;
             continue;
         case OPT_THREADS: {
@@ -225,6 +234,11 @@ int aems_cli_sweep(int argc, char **argv)
         aems_pipeline_column_input(&d, NULL, &crush_columns);
         cfg.crush_columns = &crush_columns;
     }
+    /* estimated memory and time refused past the budget before any point runs */
+    aems_budget_estimate need;
+    aems_pipeline_estimate_sweep(&cfg, &need);
+    if (cli_check_budget("sweep", "the sweep", &need, &budget) != 0)
+        goto out;
 
     /* open the CSV before the runs: a bad path fails at once, not after the sweep; the file
      * appears only once complete (a failed sweep leaves the previous one untouched) */

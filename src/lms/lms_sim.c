@@ -65,6 +65,8 @@ void aems_lms_options_default(aems_lms_options *o)
     o->method = AEMS_LMS_ADAMS;
     o->a1_dt_s = 0.0;
     o->stop_when_crushing = 0;
+    o->history_sink = NULL;
+    o->history_sink_user = NULL;
 }
 
 void aems_lms_result_init(aems_lms_result *r)
@@ -245,6 +247,8 @@ typedef struct run_ctx {
     const aems_lms_options *o;
     aems_lms_result *res;
     int oom;
+    int sink_failed;             /* the history sink refused a sample: the run stops */
+    double last_sample_t;        /* time of the last history sample (-inf: none yet) */
     double seg_d0[2], seg_w0[2]; /* crush and work of each spring at the segment start */
     double work[2];              /* work up to the last event */
     size_t next_out, next_a1;    /* index of the next uniform sample */
@@ -292,11 +296,19 @@ static void add_sample(run_ctx *rc, double t, const double *y, int is_event)
 {
     aems_lms_result *res = rc->res;
     const lms_model *m = &rc->s->model;
-    if (grow((void **)&res->history, &res->cap_history, res->n_history + 1, sizeof *res->history)) {
-        rc->oom = 1;
-        return;
+    const aems_lms_options *o = rc->o;
+    aems_lms_sample streamed, *p = &streamed;
+    if (o->history_sink) {
+        if (rc->sink_failed)
+            return;
+    } else {
+        if (grow((void **)&res->history, &res->cap_history, res->n_history + 1,
+                 sizeof *res->history)) {
+            rc->oom = 1;
+            return;
+        }
+        p = &res->history[res->n_history++];
     }
-    aems_lms_sample *p = &res->history[res->n_history++];
     memset(p, 0, sizeof *p); /* no stale padding: samples compare bytewise */
     p->t_s = t;
     p->x1_m = y[0];
@@ -312,6 +324,9 @@ static void add_sample(run_ctx *rc, double t, const double *y, int is_event)
         p->mode[j] = (unsigned char)m->sp[j].mode;
     }
     p->is_event = (unsigned char)is_event;
+    rc->last_sample_t = t;
+    if (o->history_sink && o->history_sink(p, o->history_sink_user) != 0)
+        rc->sink_failed = 1;
 }
 
 /* Most terms of the series of a1_series: with |s A| about 1 (the largest steps CVODE takes
@@ -707,7 +722,7 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
     else if ((code = cvode_begin(s, c, o, &in, err)) != AEMS_OK)
         return code;
     lms_metrics_begin(&out->metrics, m);
-    run_ctx rc = {.s = s, .in = &in, .c = c, .o = o, .res = out};
+    run_ctx rc = {.s = s, .in = &in, .c = c, .o = o, .res = out, .last_sample_t = -INFINITY};
     if (o->a1_dt_s > 0.0) {
         size_t n = (size_t)floor(c->t_end_s / o->a1_dt_s * (1.0 + 1e-12)) + 1;
         if (grow((void **)&out->a1_m_per_s2, &out->cap_a1, n, sizeof(double)))
@@ -785,6 +800,9 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
                 return fail(&rc, t, "more than " LMS_STR(LMS_MAX_EVENTS) " events (chattering)", 0, err);
             if (rc.oom)
                 return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for events/history");
+            if (rc.sink_failed)
+                return aems_error_set(err, AEMS_EIO, "LMS: the history sink failed at t = %.9g s",
+                                      t);
             if (v1_before > 0.0 && y[2] <= 0.0 && isnan(out->metrics.t_v1_zero_s))
                 out->metrics.t_v1_zero_s = t;
             lms_metrics_point(&out->metrics, m, t, y);
@@ -806,11 +824,13 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
     in.add_stats(in.ctx, &out->stats);
     for (int j = 0; j < 2; j++)
         rc.work[j] = work_at(&rc, j, y);
-    if (o->record_history && !stopped &&
-        (out->n_history == 0 || out->history[out->n_history - 1].t_s < c->t_end_s))
+    if (o->record_history && !stopped && rc.last_sample_t < c->t_end_s)
         add_sample(&rc, c->t_end_s, y, 0);
     if (rc.oom)
         return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for events/history");
+    if (rc.sink_failed)
+        return aems_error_set(err, AEMS_EIO, "LMS: the history sink failed before t_end = %.9g s",
+                              c->t_end_s);
     lms_metrics_end(&out->metrics, m, c, y, rc.work);
     return AEMS_OK;
 }

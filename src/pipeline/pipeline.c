@@ -190,6 +190,65 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     return AEMS_OK;
 }
 
+int aems_pipeline_estimate(const aems_design *d, aems_budget_estimate *e, aems_error *err)
+{
+    aems_budget_estimate_init(e);
+    int crush = d->spring_tuning == AEMS_DESIGN_TUNING_CRUSH;
+    if (d->swept) {
+        aems_sweep_config cfg;
+        int rc = aems_pipeline_sweep_config(d, &cfg, err);
+        if (rc != AEMS_OK)
+            return rc;
+        static const aems_column_input tubes; /* only its presence matters to the estimate */
+        if (crush)
+            cfg.crush_columns = &tubes;
+        aems_budget_add_sweep(e, &cfg);
+        aems_sweep_config_free(&cfg);
+    }
+    aems_lms_options o = d->lms_options; /* as stage 3 below runs it */
+    o.output_dt_s = d->output.history_dt_s;
+    o.record_history = 1;
+    o.a1_dt_s = 1e-4;
+    aems_budget_add_run(e, &d->lms, &o, crush, 0);
+    return AEMS_OK;
+}
+
+int aems_pipeline_budget_check_design(const aems_design *d, const aems_budget_estimate *e,
+                                      const aems_budget *b, aems_error *err)
+{
+    int rc = aems_budget_check(e, b, err);
+    if (rc == AEMS_OK || !err)
+        return rc;
+    const char *at = "t-end";
+    if (!e->history_streamed && e->history_samples * 400.0 > 0.5 * e->memory_bytes &&
+        aems_design_line_of(d, "history-interval") > 0)
+        at = "history-interval";
+    else if (d->swept)
+        at = "sweep";
+    aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, at, NULL);
+    aems_pipeline_locate(d, err);
+    return rc;
+}
+
+void aems_pipeline_estimate_lms(const aems_lms_case *c, const aems_lms_options *o, int crush,
+                                int streamed, aems_budget_estimate *e)
+{
+    aems_budget_estimate_init(e);
+    aems_budget_add_run(e, c, o, crush, streamed);
+}
+
+void aems_pipeline_estimate_sweep(const aems_sweep_config *cfg, aems_budget_estimate *e)
+{
+    aems_budget_estimate_init(e);
+    aems_budget_add_sweep(e, cfg);
+}
+
+int aems_pipeline_budget_check(const aems_budget_estimate *e, const aems_budget *b,
+                               aems_error *err)
+{
+    return aems_budget_check(e, b, err);
+}
+
 /* Point a stage's error about a member or a design element (its subject) at that member's
  * <member> line or that element's line of the design file; returns the line (0: no subject,
  * built in, or not in the design). */
