@@ -29,6 +29,12 @@ void aems_atomic_abort(aems_atomic_file *f);
 /* Write a whole buffer to `path` atomically. */
 int aems_atomic_write(const char *path, const void *data, size_t len, aems_error *err);
 
+/* The same for a file in a folder aems manages (a study's doe.csv, a point's status.json),
+ * not a name the user gave: the final name itself is replaced, a symlink there included
+ * (never written through: a planted status.json -> /etc/passwd stays untouched), and
+ * anything else that is not a regular file is refused. */
+int aems_atomic_write_owned(const char *path, const void *data, size_t len, aems_error *err);
+
 /* ---- a set of files committed together -------------------------------------------------
  *
  * A run's (or an export's) files replace the previous ones as a set: all new or all old.

@@ -10,6 +10,7 @@
 #include "aems/design.h"
 #include "aems/pipeline.h"
 #include "cli.h"
+#include "number.h"
 
 enum { KEY_HELP = 999, KEY_LONG0 = 1000 };
 
@@ -193,10 +194,11 @@ int cli_parse_double(const char *opt, const char *val, double *out)
         fprintf(stderr, "aems: %s: missing value\n", opt);
         return -1;
     }
-    errno = 0;
-    double v = strtod(val, &end);
-    if (end == val || *end != '\0' || errno == ERANGE || !isfinite(v)) {
-        fprintf(stderr, "aems: %s: '%s' is not a finite number\n", opt, val);
+    (void)end;
+    const char *stop;
+    double v;
+    if (aems_decimal_parse(val, &v, &stop) != 0 || *stop != '\0') {
+        fprintf(stderr, "aems: %s: '%s' is not a finite decimal number\n", opt, val);
         return -1;
     }
     *out = v;

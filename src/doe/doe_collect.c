@@ -146,7 +146,7 @@ static int write_csv(const char *dir, const aems_doe_table *t, aems_error *err)
     }
     char path[4200];
     snprintf(path, sizeof path, "%s/collect.csv", dir);
-    int rc = aems_atomic_write(path, s, len, err);
+    int rc = aems_atomic_write_owned(path, s, len, err);
     free(s);
     return rc;
 }
@@ -433,7 +433,7 @@ static int write_report(const char *dir, const aems_doe_table *t, aems_error *er
     free(y);
     char path[4200];
     snprintf(path, sizeof path, "%s/doe_report.html", dir);
-    int rc = aems_atomic_write(path, xmlBufferContent(buf), (size_t)xmlBufferLength(buf), err);
+    int rc = aems_atomic_write_owned(path, xmlBufferContent(buf), (size_t)xmlBufferLength(buf), err);
     xmlBufferFree(buf);
     return rc;
 }

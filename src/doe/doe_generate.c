@@ -188,7 +188,7 @@ static int generate_point(const aems_doe_plan *p, xmlDocPtr study, const char *d
     aems_pipeline_result_init(&res);
     int crc = lrc == AEMS_OK ? aems_pipeline_compute(&d, &res, &perr) : lrc;
     if ((rc = make_dir(pdir, err)) == AEMS_OK)
-        rc = aems_atomic_write(pfile, text, (size_t)len, err);
+        rc = aems_atomic_write_owned(pfile, text, (size_t)len, err);
     xmlFree(text);
     if (rc == AEMS_OK && crc == AEMS_OK)
         rc = aems_pipeline_write(&res, pdir, NULL, err);
@@ -246,7 +246,7 @@ static int write_sbatch(const aems_doe_plan *p, const char *dir, const char *aem
         n, p->design_path, dir, aems, dir, spec, limit, dir, dir, aems, dir);
     char path[4200];
     snprintf(path, sizeof path, "%s/submit.sbatch", dir);
-    int rc = aems_atomic_write(path, s, (size_t)len, err);
+    int rc = aems_atomic_write_owned(path, s, (size_t)len, err);
     free(s);
     if (rc == AEMS_OK && chmod(path, 0755) != 0)
         rc = aems_error_set(err, AEMS_EIO, "%s: error: chmod: %s", path, strerror(errno));
@@ -292,7 +292,7 @@ static int write_table(const aems_doe_plan *p, const char *dir, const cJSON *poi
     }
     char path[4200];
     snprintf(path, sizeof path, "%s/%s", dir, DOE_TABLE);
-    int rc = aems_atomic_write(path, s, len, err);
+    int rc = aems_atomic_write_owned(path, s, len, err);
     free(s);
     return rc;
 }

@@ -83,7 +83,7 @@ int doe_write_json(const char *path, const cJSON *root, aems_error *err)
     }
     line[n] = '\n';
     line[n + 1] = 0;
-    int rc = aems_atomic_write(path, line, n + 1, err);
+    int rc = aems_atomic_write_owned(path, line, n + 1, err);
     free(line);
     return rc;
 }

@@ -2,6 +2,7 @@
  * is run without network access, entity substitution, DTD loading or XInclude, and a
  * document with a DOCTYPE is refused, so a layout file can never pull in other content. */
 #include "file_read.h"
+#include "number.h"
 #include "aems/layout.h"
 
 #include <errno.h>
@@ -26,10 +27,9 @@ static int attr_double(const char *file, xmlNode *e, const char *name, int requi
                                   (long)xmlGetLineNo(e), "<%s> needs the attribute %s", (const char *)e->name, name);
         return AEMS_OK;
     }
-    char *end;
-    errno = 0;
-    double d = strtod((const char *)v, &end);
-    int bad = end == (char *)v || *end != '\0' || errno == ERANGE || !isfinite(d);
+    const char *end;
+    double d = 0.0;
+    int bad = aems_decimal_parse((const char *)v, &d, &end) != 0 || *end != '\0';
     if (bad) {
         aems_error_at(err, AEMS_EPARSE,
                        file, (long)xmlGetLineNo(e), "<%s %s=\"%s\">: not a finite number (metres)", (const char *)e->name, name, (const char *)v);

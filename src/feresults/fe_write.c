@@ -202,7 +202,8 @@ static int write_history(const aems_fe_results *r, const char *path, aems_error 
     return aems_atomic_commit(af, err);
 }
 
-int aems_fe_write(const aems_fe_results *r, aems_error *err)
+/* The three files into `dir` (the staging folder). */
+static int write_all(const aems_fe_results *r, const char *dir, aems_error *err)
 {
     char path[1100];
     cJSON *root = results_json(r);
@@ -211,7 +212,7 @@ int aems_fe_write(const aems_fe_results *r, aems_error *err)
     if (!text)
         return aems_error_set(err, AEMS_ENOMEM, "fe.json: out of memory");
     size_t n = strlen(text);
-    int rc = fe_join(path, sizeof path, r->dir, "fe.json")
+    int rc = fe_join(path, sizeof path, dir, "fe.json")
                  ? aems_error_set(err, AEMS_EINVAL, "%s: path too long", r->dir)
                  : AEMS_OK;
     if (rc == AEMS_OK) {
@@ -221,7 +222,7 @@ int aems_fe_write(const aems_fe_results *r, aems_error *err)
     cJSON_free(text);
     if (rc != AEMS_OK)
         return rc;
-    if (fe_join(path, sizeof path, r->dir, "fe_history.csv"))
+    if (fe_join(path, sizeof path, dir, "fe_history.csv"))
         return aems_error_set(err, AEMS_EINVAL, "%s: path too long", r->dir);
     if ((rc = write_history(r, path, err)) != AEMS_OK)
         return rc;
@@ -229,10 +230,28 @@ int aems_fe_write(const aems_fe_results *r, aems_error *err)
     size_t len = 0;
     if ((rc = aems_report_fe_html(r, &html, &len, err)) != AEMS_OK)
         return rc;
-    if (fe_join(path, sizeof path, r->dir, "fe_report.html"))
+    if (fe_join(path, sizeof path, dir, "fe_report.html"))
         rc = aems_error_set(err, AEMS_EINVAL, "%s: path too long", r->dir);
     else
         rc = aems_atomic_write(path, html, len, err);
     free(html);
     return rc;
+}
+
+/* The files are written into a staging folder of DIR and committed as a set (aems/io.h):
+ * all new or all old, and a final name that is a symlink is replaced itself, never written
+ * through (DIR holds the solver's files, which may be anybody's; a symlink fe_report.html
+ * -> /etc/passwd had the report written over /etc/passwd). */
+int aems_fe_write(const aems_fe_results *r, aems_error *err)
+{
+    aems_outset *set = NULL;
+    int rc = aems_outset_begin(r->dir, &set, err);
+    if (rc != AEMS_OK)
+        return rc;
+    rc = write_all(r, aems_outset_dir(set), err);
+    if (rc != AEMS_OK) {
+        aems_outset_abort_named(set, err);
+        return rc;
+    }
+    return aems_outset_commit(set, NULL, err);
 }

@@ -10,6 +10,8 @@
 #include <strings.h>
 #include <unistd.h>
 
+#include "number.h"
+
 /* The program with its embedded schema, templates and libraries, before any run. */
 #define BASE_BYTES (24.0 * 1024 * 1024)
 /* One held history sample: the aems_lms_sample (120 B) with the growth slack of its array,
@@ -184,9 +186,9 @@ static int parse_with_suffix(const char *text, const char *const *suffix, const 
         *out = 0.0;
         return 0;
     }
-    char *end;
-    double v = strtod(text, &end);
-    if (end == text || !isfinite(v) || !(v > 0.0))
+    const char *end;
+    double v;
+    if (aems_decimal_parse(text, &v, &end) != 0 || !(v > 0.0))
         return -1;
     for (int i = 0; i < n_suffix; i++)
         if (strcasecmp(end, suffix[i]) == 0) {

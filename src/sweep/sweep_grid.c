@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "number.h"
+
 /* Largest number of values on one axis (a 10^6-point sweep needs about 10^3 per axis). */
 #define GRID_MAX_VALUES 100000000.0
 
@@ -98,12 +100,13 @@ static int parse_number(const char *s, size_t len, double *out)
         return -1;
     memcpy(buf, s, len);
     buf[len] = '\0';
-    char *end;
-    errno = 0;
-    double v = strtod(buf, &end);
+    const char *end;
+    double v;
+    if (aems_decimal_parse(buf, &v, &end) != 0)
+        return -1;
     while (*end == ' ')
         end++;
-    if (end == buf || *end != '\0' || errno == ERANGE || !isfinite(v))
+    if (*end != '\0')
         return -1;
     *out = v;
     return 0;

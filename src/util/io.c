@@ -81,7 +81,10 @@ static FILE *open_direct(const char *path)
     return fp;
 }
 
-int aems_atomic_open(const char *path, aems_atomic_file **out, FILE **fp, aems_error *err)
+/* aems_atomic_open; owned: the final name is replaced itself (a symlink there too, never
+ * followed) and must be a regular file, a symlink or absent (aems_atomic_write_owned). */
+static int atomic_open(const char *path, int owned, aems_atomic_file **out, FILE **fp,
+                       aems_error *err)
 {
     *out = NULL;
     *fp = NULL;
@@ -103,8 +106,10 @@ int aems_atomic_open(const char *path, aems_atomic_file **out, FILE **fp, aems_e
     struct stat st;
     const char *refuse = NULL;
     int exists = lstat(path, &st) == 0;
-    if (!exists) {
+    if (!exists || (owned && S_ISLNK(st.st_mode))) {
         st.st_mode = S_IFREG; /* absent: a new regular file (fopen names other errors) */
+    } else if (owned && !S_ISREG(st.st_mode)) {
+        refuse = S_ISDIR(st.st_mode) ? strerror(EISDIR) : "not a regular file";
     } else if (S_ISLNK(st.st_mode)) {
         /* a symlink: replace what it ends at, never the link itself; one of our own
          * descriptors (/dev/stdout) is written through that descriptor */
@@ -188,6 +193,11 @@ int aems_atomic_open(const char *path, aems_atomic_file **out, FILE **fp, aems_e
     return AEMS_OK;
 }
 
+int aems_atomic_open(const char *path, aems_atomic_file **out, FILE **fp, aems_error *err)
+{
+    return atomic_open(path, 0, out, fp, err);
+}
+
 static void atomic_free(aems_atomic_file *f)
 {
     free(f->path);
@@ -236,11 +246,13 @@ void aems_atomic_abort(aems_atomic_file *f)
     atomic_free(f);
 }
 
-int aems_atomic_write(const char *path, const void *data, size_t len, aems_error *err)
+/* aems_atomic_write (owned: aems_atomic_write_owned). */
+static int atomic_write(const char *path, int owned, const void *data, size_t len,
+                        aems_error *err)
 {
     aems_atomic_file *f;
     FILE *fp;
-    int rc = aems_atomic_open(path, &f, &fp, err);
+    int rc = atomic_open(path, owned, &f, &fp, err);
     if (rc != AEMS_OK)
         return rc;
     if (len && fwrite(data, 1, len, fp) != len) {
@@ -249,4 +261,14 @@ int aems_atomic_write(const char *path, const void *data, size_t len, aems_error
         return aems_error_set(err, AEMS_EIO, "%s: write failed: %s", path, strerror(e));
     }
     return aems_atomic_commit(f, err);
+}
+
+int aems_atomic_write(const char *path, const void *data, size_t len, aems_error *err)
+{
+    return atomic_write(path, 0, data, len, err);
+}
+
+int aems_atomic_write_owned(const char *path, const void *data, size_t len, aems_error *err)
+{
+    return atomic_write(path, 1, data, len, err);
 }
