@@ -166,4 +166,12 @@ assert c["fp1_N"] == lc["tuning"]["fp1_N"] and c["fp2_N"] == lc["tuning"]["fp2_N
 assert p["metrics"]["x1_max_m"] == lp["metrics"]["x1_max_m"] and p["fp1_N"] == lp["tuning"]["fp1_N"]
 EOF2
 "$AEMS" sweep --tuning nope >"$tmp/out" 2>"$tmp/err"; [ $? -eq 2 ] || fail "sweep --tuning nope exit"
+# past the ceilings of the design file's quantities the laws give inf (issue 12 fresh
+# attack: --b 1e300 printed H inf, --v 1e308 a dynamic force of inf kN, exit 0); a hex
+# number is not decimal (--b 0x10 was read as 16 m)
+for args in "--b 1e300 --h 0.15" "--b 0.09 --h 0.15 --v 1e308" "--b 0x10 --h 0.15"; do
+    "$AEMS" crush $args --t 1e-3 --su 4e8 >"$tmp/out" 2>"$tmp/err"
+    [ $? -eq 2 ] || fail "crush $args: exit status (want 2): $(cat "$tmp/err")"
+    grep -q "too large: at most\|not a finite number" "$tmp/err" || fail "crush $args: said $(cat "$tmp/err")"
+done
 exit 0

@@ -42,4 +42,19 @@ for opt in "--filter cfc100" "--kind jerk" "--units in-s-lb" "--dt 0" "--sled-pi
 done
 cmp -s "$tmp/p.k" "$tmp/p.k.before" || fail "a failed call changed the include"
 "$AEMS" pulse --help | grep -q '^exit status:' || fail "--help has no exit-status line"
+# --output and --csv naming one file (also as ./NAME, or through dir/..): refused before the
+# run, the file untouched (issue 12 fresh attack: the CSV silently replaced the include)
+case "$AEMS" in /*) abs=$AEMS ;; *) abs=$(pwd)/$AEMS ;; esac
+for pair in "p.k p.k" "p.k ./p.k" "p.k sub/../p.k"; do
+    set -- $pair
+    mkdir -p "$tmp/sub"
+    (cd "$tmp" && "$abs" pulse -o "$1" --csv "$2") >/dev/null 2>"$tmp/err.txt"
+    rc=$?
+    [ $rc -eq 2 ] || fail "-o $1 --csv $2: exit $rc, want 2"
+    grep -q "is also the --output file" "$tmp/err.txt" || fail "-o $1 --csv $2: said $(cat "$tmp/err.txt")"
+    cmp -s "$tmp/p.k" "$tmp/p.k.before" || fail "-o $1 --csv $2 changed the include"
+done
+# hexadecimal is not a decimal number (0x1p-10 was read as 1/1024 s)
+"$AEMS" pulse --dt 0x1p-10 -o "$tmp/hex.k" >/dev/null 2>&1 && fail "--dt 0x1p-10 accepted"
+[ ! -e "$tmp/hex.k" ] || fail "--dt 0x1p-10 wrote a file"
 echo "t_pulse_cli: ok"

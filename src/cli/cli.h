@@ -128,6 +128,10 @@ void cli_note_swept(const char *cmd, const struct aems_design *d);
 enum { AEMS_TUNING_PAPER = 0, AEMS_TUNING_CRUSH = 1 };
 int cli_parse_tuning(const char *opt, const char *val, int *tuning);
 
+/* 1 when paths a and b name one file: the same text, or both existing with the same
+ * device and inode (a hard link, "./x" and "x", a symlink and its target); "-" is stdout. */
+int cli_same_file(const char *a, const char *b);
+
 struct aems_budget;
 struct aems_budget_estimate;
 

@@ -1,11 +1,13 @@
 /* cli_util.c — the option tables (getopt_long and --help from one table), number parsing and
  * JSON printing shared by the subcommands. */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "aems/design.h"
 #include "aems/pipeline.h"
@@ -198,7 +200,7 @@ int cli_parse_double(const char *opt, const char *val, double *out)
     const char *stop;
     double v;
     if (aems_decimal_parse(val, &v, &stop) != 0 || *stop != '\0') {
-        fprintf(stderr, "aems: %s: '%s' is not a finite decimal number\n", opt, val);
+        fprintf(stderr, "aems: %s: '%s' is not a finite number\n", opt, val);
         return -1;
     }
     *out = v;
@@ -280,6 +282,44 @@ void cli_note_swept(const char *cmd, const aems_design *d)
         fprintf(stderr, "aems %s: note: %s sweeps r/gamma; this command uses r = %g, "
                 "gamma = %g (`aems run` chooses them by the sweep)\n", cmd, d->source,
                 d->lms.r, d->lms.gamma);
+}
+
+/* The folder of path, resolved, with the last component appended ("./x" -> "/cwd/x");
+ * NULL when the folder does not resolve. Free the result. */
+static char *resolved_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? strndup(path, (size_t)(slash - path) + (slash == path)) : strdup(".");
+    char *real = dir ? realpath(dir, NULL) : NULL;
+    free(dir);
+    if (!real)
+        return NULL;
+    const char *base = slash ? slash + 1 : path;
+    size_t n = strlen(real) + strlen(base) + 2;
+    char *out = malloc(n);
+    if (out)
+        snprintf(out, n, "%s/%s", real, base);
+    free(real);
+    return out;
+}
+
+int cli_same_file(const char *a, const char *b)
+{
+    if (strcmp(a, b) == 0)
+        return 1;
+    if (strcmp(a, "-") == 0 || strcmp(b, "-") == 0)
+        return 0;
+    struct stat sa, sb;
+    int ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
+    if (ea && eb)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    if (ea != eb)
+        return 0; /* one exists, the other not: two files */
+    char *ra = resolved_name(a), *rb = resolved_name(b);
+    int same = ra && rb && strcmp(ra, rb) == 0;
+    free(ra);
+    free(rb);
+    return same;
 }
 
 int cli_parse_budget(const char *opt, const char *val, int is_time, aems_budget *b)

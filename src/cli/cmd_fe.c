@@ -132,7 +132,9 @@ int aems_cli_fe(int argc, char **argv)
     int code = AEMS_EXIT_OK;
     if (aems_pipeline_fe_write(r, &err) != AEMS_OK) {
         fprintf(stderr, "aems fe: %s\n", err.message);
-        code = AEMS_EXIT_INTERNAL;
+        /* a file of DIR that cannot be written (a folder in the way, a full disk) is the
+         * user's to fix */
+        code = err.code == AEMS_ENOMEM ? AEMS_EXIT_INTERNAL : AEMS_EXIT_INPUT;
     } else if (json) {
         char path[1100];
         snprintf(path, sizeof path, "%s/fe.json", dir);

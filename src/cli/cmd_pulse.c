@@ -126,6 +126,12 @@ int aems_cli_pulse(int argc, char **argv)
     }
     if (cli_one_positional(&command, &a, "design file", &file) != 0)
         return AEMS_EXIT_INPUT;
+    if (csv && cli_same_file(out, csv)) {
+        /* the second write would replace the first: refuse before anything runs */
+        fprintf(stderr, "aems pulse: --csv: '%s' is also the --output file: give two names\n",
+                csv);
+        return AEMS_EXIT_INPUT;
+    }
     if (cli_load_design(file, &design) != 0)
         return AEMS_EXIT_INPUT;
     static aems_pipeline_result res;

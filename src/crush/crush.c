@@ -143,18 +143,32 @@ int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
     if (!aems_flow_stress_name(opt->flow))
         return aems_error_set(err, AEMS_EINVAL, "flow: %d is not ultimate, mean or yield",
                               (int)opt->flow);
+    /* the ceilings of the design file's quantities (length 100 m, stress 1e12 Pa, speed
+     * 1000 m/s): past them the laws give inf or numbers no tube has (--b 1e300: H inf) */
     const struct {
         const char *name;
         double v;
         int need_positive;
-    } f[] = {{"b", m->b_m, 1},          {"h", m->h_m, 1},           {"t", m->t_m, 1},
-             {"su", m->su_Pa, 1},       {"rate D", m->rate_d_per_s, 1},
-             {"rate q", m->rate_q, 1},  {"l", m->l_m, 0},           {"sy", m->sy_Pa, 0},
-             {"e", m->e_Pa, 0},         {"v", v_m_per_s, 0}};
-    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+        double max;
+        const char *unit;
+    } f[] = {{"b", m->b_m, 1, 100.0, "m"},
+             {"h", m->h_m, 1, 100.0, "m"},
+             {"t", m->t_m, 1, 100.0, "m"},
+             {"su", m->su_Pa, 1, 1e12, "Pa"},
+             {"rate D", m->rate_d_per_s, 1, 1e12, "1/s"},
+             {"rate q", m->rate_q, 1, 1e3, ""},
+             {"l", m->l_m, 0, 100.0, "m"},
+             {"sy", m->sy_Pa, 0, 1e12, "Pa"},
+             {"e", m->e_Pa, 0, 1e13, "Pa"},
+             {"v", v_m_per_s, 0, 1000.0, "m/s"}};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         if (f[i].need_positive ? !positive(f[i].v) : !non_negative(f[i].v))
             return aems_error_set(err, AEMS_EINVAL, "%s: %g must be a finite number %s 0",
                                   f[i].name, f[i].v, f[i].need_positive ? ">" : ">=");
+        if (f[i].v > f[i].max)
+            return aems_error_set(err, AEMS_EINVAL, "%s: %g %s is too large: at most %g %s",
+                                  f[i].name, f[i].v, f[i].unit, f[i].max, f[i].unit);
+    }
     double half = 0.5 * fmin(m->b_m, m->h_m);
     if (m->t_m >= half)
         return aems_error_set(err, AEMS_EINVAL, "t: %g m must be below min(b, h)/2 = %g m",
