@@ -14,6 +14,7 @@ sed -e 's|<doe method="full-factorial" max-parallel="2">|<doe method="latin-hype
     -e 's|<factor quantity="thickness-scale" levels="0.9 1.0 1.1"/>|<factor quantity="thickness" member="k1p" unit="mm" from="1.3" to="1.7"/>|' \
     -e 's|<factor quantity="v0" unit="km/h" levels="36 40"/>|<factor quantity="rho" from="0.2" to="0.3"/>|' \
     -e 's|<solver>calculix</solver>|<solver>none</solver>|' examples/doe-validation.xml > "$tmp/lhs.xml"
+cp "$tmp/lhs.xml" "$tmp/lhs0.xml"
 "$AEMS" doe "$tmp/lhs.xml" -o "$tmp/s" --quiet > "$tmp/gen.txt" || fail "generate: $(cat "$tmp/gen.txt")"
 grep -q "5 points (Latin hypercube, 2 factors)" "$tmp/gen.txt" || fail "generate said: $(cat "$tmp/gen.txt")"
 [ "$(tail -n +2 "$tmp/s/doe.csv" | wc -l)" -eq 5 ] || fail "doe.csv rows"
@@ -100,4 +101,12 @@ bad lhs 's|method="full-factorial"|method="latin-hypercube"|' "a Latin hypercube
 sed -e '/<doe/,/<\/doe>/d' examples/doe-validation.xml > "$tmp/nodoe.xml"
 "$AEMS" doe "$tmp/nodoe.xml" -o "$tmp/out-nodoe" 2> "$tmp/nodoe.err"; [ $? -eq 2 ] || fail "no <doe>: exit"
 grep -q "no <doe> element" "$tmp/nodoe.err" || fail "no <doe>: $(cat "$tmp/nodoe.err")"
+# generating into a folder that holds a study (or anything) is refused, the folder untouched
+# (issue 12 fresh attack: it replaced the points' files and left the old plan's extra points)
+ls -lR --time-style=+%s.%N "$tmp/s" > "$tmp/s.before"
+"$AEMS" doe "$tmp/lhs0.xml" -o "$tmp/s" --quiet 2> "$tmp/again.err"; rc=$?
+[ $rc -eq 2 ] || fail "generate over a study: exit $rc, want 2"
+grep -q "the folder exists and is not empty" "$tmp/again.err" || fail "generate over a study: $(cat "$tmp/again.err")"
+ls -lR --time-style=+%s.%N "$tmp/s" > "$tmp/s.after"
+cmp -s "$tmp/s.before" "$tmp/s.after" || fail "generate over a study changed it"
 echo "t_doe_cli: ok"

@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <dirent.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -139,6 +140,20 @@ static int make_dir(const char *path, aems_error *err)
         return AEMS_OK;
     return aems_error_set(err, AEMS_EIO, "%s: error: cannot create the folder: %s", path,
                           strerror(errno));
+}
+
+/* 1 when folder `path` exists and holds anything (an earlier study, other files). */
+static int folder_in_use(const char *path)
+{
+    DIR *d = opendir(path);
+    if (!d)
+        return 0;
+    struct dirent *e;
+    int used = 0;
+    while (!used && (e = readdir(d)))
+        used = strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    closedir(d);
+    return used;
 }
 
 /* The LMS and column predictions of one computed point, for the manifest. */
@@ -333,6 +348,14 @@ int aems_doe_generate(const aems_doe_plan *p, const char *dir,
     if (!study)
         return err ? err->code : AEMS_EPARSE;
     char sub[4200];
+    /* a study is generated into a new (or empty) folder only: regenerating over one that
+     * ran replaced its point folders' files and left points of the old plan beside the new
+     * manifest, its results lost */
+    if (folder_in_use(dir))
+        return aems_error_set(err, AEMS_EINVAL,
+                              "%s: error: the folder exists and is not empty (a study there "
+                              "would be overwritten and its results lost): give a new folder, "
+                              "or remove this one first", dir);
     int rc = make_dir(dir, err);
     snprintf(sub, sizeof sub, "%s/points", dir);
     if (rc == AEMS_OK)
