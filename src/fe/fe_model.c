@@ -239,15 +239,23 @@ int aems_fe_mass_balance_compute(const aems_mesh *m, aems_fe_mass_balance *out, 
     out->engine_lumped_kg = in->m2_kg - out->shells_region2_kg - out->bumper_kg;
     out->structure_kg = out->shells_region1_kg + out->shells_region2_kg + out->bumper_kg;
     out->total_kg = out->body_lumped_kg + out->engine_lumped_kg + out->structure_kg;
-    if (out->body_lumped_kg <= 0)
-        return aems_error_set(err, AEMS_EDESIGN,
-                              "body lumped mass would be %.6g kg: the region-1 shells weigh "
-                              "%.6g kg, more than m1 = %.6g kg", out->body_lumped_kg,
-                              out->shells_region1_kg, in->m1_kg);
-    if (out->engine_lumped_kg <= 0)
-        return aems_error_set(err, AEMS_EDESIGN,
-                              "engine lumped mass would be %.6g kg: region-2 shells %.6g kg + "
-                              "bumper %.6g kg exceed m2 = %.6g kg", out->engine_lumped_kg,
-                              out->shells_region2_kg, out->bumper_kg, in->m2_kg);
+    /* the masses come from the design's <m1> and <rho> (m2 = rho m1): name them, so that
+     * the error is reported at their line */
+    if (out->body_lumped_kg <= 0) {
+        aems_error_set(err, AEMS_EDESIGN,
+                       "body lumped mass would be %.6g kg: the region-1 shells weigh %.6g kg, "
+                       "more than m1 = %.6g kg", out->body_lumped_kg, out->shells_region1_kg,
+                       in->m1_kg);
+        aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "m1", NULL);
+        return AEMS_EDESIGN;
+    }
+    if (out->engine_lumped_kg <= 0) {
+        aems_error_set(err, AEMS_EDESIGN,
+                       "engine lumped mass would be %.6g kg: region-2 shells %.6g kg + bumper "
+                       "%.6g kg exceed m2 = %.6g kg", out->engine_lumped_kg,
+                       out->shells_region2_kg, out->bumper_kg, in->m2_kg);
+        aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "rho", NULL);
+        return AEMS_EDESIGN;
+    }
     return AEMS_OK;
 }
