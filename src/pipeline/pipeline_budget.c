@@ -33,9 +33,9 @@
 #define RUN_BASE_CPU_S 150e-6
 #define A1_SAMPLE_CPU_S 1e-7
 #define HISTORY_SAMPLE_CPU_S 5e-6
-/* The crush tuning's springs (the tubes' envelopes) cost about 8 times the paper's per run
- * (bench_sweep: 952.7 us vs 122.6 us per point). */
-#define CRUSH_CPU_FACTOR 8.0
+/* The crush tuning's springs (the tubes' envelopes) cost about 3 times the paper's per run
+ * (bench_sweep after issue 13's speed-up: 332.7 us vs 123.6 us per point; 7.8 before). */
+#define CRUSH_CPU_FACTOR 3.0
 
 void aems_budget_default(aems_budget *b)
 {
