@@ -92,11 +92,11 @@ int fe_fmt_real(char *dst, double v, int width)
         int n = snprintf(tmp, sizeof tmp, "%.*g", p, v);
         if (!strpbrk(tmp, ".e")) { /* "100" -> "100.0", or "100." when tight */
             tmp[n++] = '.';
-            if (n < width)
+            if (n < width - 1)
                 tmp[n++] = '0';
             tmp[n] = '\0';
         }
-        if (n <= width) {
+        if (n <= width - 1) { /* one blank column before the value */
             memset(dst, ' ', (size_t)(width - n));
             memcpy(dst + width - n, tmp, (size_t)n);
             return 0;

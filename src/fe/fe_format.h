@@ -30,7 +30,9 @@ int fe_out_flush(fe_out *o);
 int fe_fmt_int(char *dst, long v, int width);
 
 /* A real right-aligned in exactly `width` characters with as many significant digits as fit
- * (always with a '.' or an exponent so every reader takes it as real). -1 if not finite. */
+ * in width - 1 (always with a '.' or an exponent so every reader takes it as real; the
+ * first column stays blank, so neighbouring fields never run together: --units si wrote
+ * "0.3180000000." for ν = 0.3, Sy = 1.8e8 Pa). -1 if not finite. */
 int fe_fmt_real(char *dst, double v, int width);
 
 /* Fixed point with `decimals` digits after the point, right-aligned in `width`; -1 if it does
