@@ -4,6 +4,7 @@
 #include "aems/pipeline.h"
 #include "pipeline_internal.h"
 
+#include "aems/crush.h"
 #include "aems/filter.h"
 #include "aems/layout.h"
 
@@ -296,9 +297,25 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     }
     r->mesh_nodes = aems_mesh_node_count(r->mesh);
     r->mesh_elements = aems_mesh_element_count(r->mesh);
+    /* crash practice: at least 5 elements per fold half-wavelength H = 0.99 t^(1/3) C^(2/3)
+     * (C = (b + h)/2) of the member with the shortest H; a coarser element size is reported */
+    double h_min = INFINITY, s = r->fe_in.element_size_m;
+    const char *h_name = "";
+    for (size_t i = 0; i < r->fe_in.n_members; i++) {
+        const aems_fe_member *fm = &r->fe_in.member[i];
+        double h = aems_crush_fold_half_wavelength_m(fm->t_m, 0.5 * (fm->b_m + fm->h_m));
+        if (h < h_min)
+            h_min = h, h_name = fm->name;
+    }
+    char mesh_warn[256] = "";
+    if (isfinite(h_min) && s > h_min / 5.0 * (1 + 1e-9))
+        snprintf(mesh_warn, sizeof mesh_warn, "; warning: element size %.4g mm is %.2f elements "
+                 "per fold half-wavelength H = %.4g mm of %s (crash practice: >= 5, <= %.3g mm)",
+                 s * 1e3, h_min / s, h_min * 1e3, h_name, h_min / 5.0 * 1e3);
     stage_set(r, AEMS_STAGE_MESH, AEMS_STAGE_DONE,
-              "layout %s: %ld nodes, %ld shells; FE mass %.6g kg = m1 + m2",
-              r->design.export_.layout, r->mesh_nodes, r->mesh_elements, r->mass.total_kg);
+              "layout %s: %ld nodes, %ld shells; FE mass %.6g kg = m1 + m2%s",
+              r->design.export_.layout, r->mesh_nodes, r->mesh_elements, r->mass.total_kg,
+              mesh_warn);
     stage_set(r, AEMS_STAGE_DECKS, AEMS_STAGE_DONE, "written with the other outputs");
     return AEMS_OK;
 }
