@@ -147,8 +147,11 @@ $(BUILD)/bench/%: $(BUILD)/bench/%.o $(TEST_AUX_OBJ) $(LIBINT)
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
-	  $(DESTDIR)$(PREFIX)/include/aems $(DESTDIR)$(PREFIX)/share/aems
+	  $(DESTDIR)$(PREFIX)/include/aems $(DESTDIR)$(PREFIX)/share/aems \
+	  $(DESTDIR)$(PREFIX)/share/man/man1
 	install -m 755 $(AEMS) $(DESTDIR)$(PREFIX)/bin/aems
+	@# the man page from the binary's own --help texts (tools/aems-man.sh, tests/t_man.sh)
+	sh tools/aems-man.sh $(AEMS) > $(DESTDIR)$(PREFIX)/share/man/man1/aems.1
 	install -m 644 $(LIBAEMS) $(DESTDIR)$(PREFIX)/lib/libaems.a
 	install -m 644 include/aems/*.h $(DESTDIR)$(PREFIX)/include/aems/
 	cp -R templates meshes schema $(DESTDIR)$(PREFIX)/share/aems/

@@ -10,9 +10,14 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 make -s --no-print-directory install PREFIX=/opt/aems DESTDIR="$tmp/root" >/dev/null
 inst="$tmp/root/opt/aems"
-for f in bin/aems lib/libaems.a include/aems/lms.h include/aems/column.h lib/pkgconfig/aems.pc; do
+for f in bin/aems lib/libaems.a include/aems/lms.h include/aems/column.h lib/pkgconfig/aems.pc \
+         share/man/man1/aems.1; do
   [ -f "$inst/$f" ] || { echo "t_install: $f not installed"; exit 1; }
 done
+# The man page is the one tools/aems-man.sh makes from this binary (tests/t_man.sh checks it)
+sh tools/aems-man.sh "$BUILD/aems" | cmp -s - "$inst/share/man/man1/aems.1" \
+  || { echo "t_install: the installed aems.1 is not tools/aems-man.sh's"; exit 1; }
+grep -q '^\.SS "aems verify"$' "$inst/share/man/man1/aems.1" || { echo "t_install: aems.1 lacks verify"; exit 1; }
 # The .pc file names the PREFIX; point pkg-config at the DESTDIR copy.
 sed "s|^prefix=.*|prefix=$inst|" "$inst/lib/pkgconfig/aems.pc" > "$tmp/aems.pc"
 cat > "$tmp/prog.c" <<'C'

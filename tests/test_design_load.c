@@ -362,7 +362,7 @@ static void test_value_errors(void **state)
     aems_design_diags g;
     assert_int_equal(load_text(bad, &d, &g, NULL), AEMS_EPARSE);
     assert_diag(&g, 3, "element 'm1': -820 kg must be > 0");
-    assert_diag(&g, 5, "element 's': 1 must be > 1");
+    assert_diag(&g, 5, "element 'k1', element 's': 1 must be > 1");
     assert_diag(&g, 5, "element 'k1', element 'q': q = 0.015 must be greater than p = 0.02");
     /* cross-field rules run only once the values are clean */
     const char *bad2 =
@@ -455,8 +455,8 @@ static void test_sweep_without_energy(void **state)
     aems_design_diags g;
     /* p = 1 and q = 1.5 lie outside (0, 1) */
     assert_int_equal(load_text(s, &d, &g, NULL), AEMS_EPARSE);
-    assert_diag(&g, 5, "element 'p': 1 must lie strictly between 0 and 1");
-    assert_diag(&g, 5, "element 'q': 1.5 must lie strictly between 0 and 1");
+    assert_diag(&g, 5, "element 'k1', element 'p': 1 must lie strictly between 0 and 1");
+    assert_diag(&g, 5, "element 'k1', element 'q': 1.5 must lie strictly between 0 and 1");
     char fixed[4096];
     snprintf(fixed, sizeof fixed, "%s", s);
     char *p = strstr(fixed, "<p>1 </p><q>1.5</q>");

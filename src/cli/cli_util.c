@@ -34,8 +34,18 @@ static const cli_option *by_short(const cli_option *t, int c)
     return NULL;
 }
 
+/* "aems NAME" of the command being parsed (set by cli_parse), for the value parsers'
+ * messages: one prefix style, "aems lms: --r: 'x' is not a finite number". */
+static char who_buf[48] = "aems";
+
+static const char *who(void)
+{
+    return who_buf;
+}
+
 int cli_parse(const cli_command *cmd, int argc, char **argv, cli_args *out)
 {
+    snprintf(who_buf, sizeof who_buf, "aems %s", cmd->name);
     struct option lo[CLI_MAX_ARGS + 2];
     char so[2 * CLI_MAX_ARGS + 4] = ":h";
     size_t n = 0, ns = 2;
@@ -193,14 +203,14 @@ int cli_parse_double(const char *opt, const char *val, double *out)
 {
     char *end;
     if (!val) {
-        fprintf(stderr, "aems: %s: missing value\n", opt);
+        fprintf(stderr, "%s: %s: missing value\n", who(), opt);
         return -1;
     }
     (void)end;
     const char *stop;
     double v;
     if (aems_decimal_parse(val, &v, &stop) != 0 || *stop != '\0') {
-        fprintf(stderr, "aems: %s: '%s' is not a finite number\n", opt, val);
+        fprintf(stderr, "%s: %s: '%s' is not a finite number\n", who(), opt, val);
         return -1;
     }
     *out = v;
@@ -211,13 +221,13 @@ int cli_parse_long(const char *opt, const char *val, long lo, long hi, long *out
 {
     char *end;
     if (!val) {
-        fprintf(stderr, "aems: %s: missing value\n", opt);
+        fprintf(stderr, "%s: %s: missing value\n", who(), opt);
         return -1;
     }
     errno = 0;
     long v = strtol(val, &end, 10);
     if (end == val || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
-        fprintf(stderr, "aems: %s: '%s' is not a whole number in [%ld, %ld]\n", opt, val, lo, hi);
+        fprintf(stderr, "%s: %s: '%s' is not a whole number in [%ld, %ld]\n", who(), opt, val, lo, hi);
         return -1;
     }
     *out = v;
@@ -239,7 +249,7 @@ int cli_parse_method(const char *opt, const char *val, int *method)
             *method = k;
             return 0;
         }
-    fprintf(stderr, "aems: %s: '%s' is not a method: adams, bdf or taylor\n", opt,
+    fprintf(stderr, "%s: %s: '%s' is not a method: adams, bdf or taylor\n", who(), opt,
             val ? val : "");
     return -1;
 }
@@ -327,7 +337,7 @@ int cli_parse_budget(const char *opt, const char *val, int is_time, aems_budget 
     int rc = is_time ? aems_budget_time_parse(val, &b->wall_s)
                      : aems_budget_memory_parse(val, &b->memory_bytes);
     if (rc != 0)
-        fprintf(stderr, "aems: %s: '%s' is not a %s: %s\n", opt, val ? val : "",
+        fprintf(stderr, "%s: %s: '%s' is not a %s: %s\n", who(), opt, val ? val : "",
                 is_time ? "duration" : "memory size",
                 is_time ? "a number > 0 with s, min or h (90s, 30min, 1h), or none"
                         : "a number > 0 with K, M, G or T (512M, 2G), or none");
@@ -352,7 +362,7 @@ int cli_parse_tuning(const char *opt, const char *val, int *tuning)
     else if (val && !strcmp(val, "crush"))
         *tuning = AEMS_TUNING_CRUSH;
     else {
-        fprintf(stderr, "aems: %s: '%s' is not a tuning: paper or crush\n", opt, val ? val : "");
+        fprintf(stderr, "%s: %s: '%s' is not a tuning: paper or crush\n", who(), opt, val ? val : "");
         return -1;
     }
     return 0;

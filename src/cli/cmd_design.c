@@ -67,9 +67,9 @@ static const cli_command command = {
     "below override it); without it the built-in validation case of `aems run`\n"
     "(examples/paper-validation.xml: Table 5's walls, 0.05 mm gauge). SI units (m, N).\n\n",
     options,
-    "exit: 0 pass, 1 verdict failed (slender member, matching outside tolerance),\n"
-    "      2 unusable input (bad option, a member that cannot carry its load), 3 internal\n"
-    "      (the same codes as aems run)\n",
+    "exit status: 0 pass, 1 verdict failed (slender member, matching outside tolerance),\n"
+    "             2 unusable input (bad option, a member that cannot carry its load),\n"
+    "             3 internal (the same codes as aems run)\n",
 };
 
 /* Call fn(name, value) for each "name=value" of a comma-separated list. */

@@ -42,7 +42,9 @@ static const cli_command command = {
     "Layouts: front-half (default), front-half-mirrored, single-column, or a file.\n"
     "Files: DIR/" AEMS_EXPORT_LSDYNA ", DIR/" AEMS_EXPORT_ABAQUS " (+ "
     AEMS_EXPORT_ABAQUS_MESH "), DIR/" AEMS_EXPORT_VTU ".\n",
-    options, NULL,
+    options,
+    "exit status: 0 ok, 2 unusable input (bad option or design, unwritable folder),\n"
+    "             3 internal error\n",
 };
 
 /* Apply "--thickness k1p=1.5e-3,k2p=1e-3" (metres) to the members. */

@@ -50,7 +50,9 @@ static const cli_command command = {
     "case (Table 4: V0 10 m/s, m1 820 kg, rho 0.25, Lc 0.35/0.75 m, gamma 1.2, r 1.6)\n"
     "with e = 0.5 and t_end = 0.2 s (the built-in design); DESIGN: a design file's case\n"
     "(the options below override it).\n",
-    options, NULL,
+    options,
+    "exit status: 0 ok, 2 unusable input (bad option value, bad case, unwritable CSV),\n"
+    "             3 solver failure\n",
 };
 
 static cJSON *result_json(const aems_lms_case *c, const aems_lms_options *opt,

@@ -68,7 +68,7 @@ static const cli_command command = {
     "the feasible point with the lowest raw peak payload deceleration (tie: larger r).\n"
     "DESIGN: a design file's case, grids and criteria (the options below override them).\n",
     options,
-    "Exit: 0 chosen, 1 no feasible point, 2 bad input, 3 internal error.\n",
+    "exit status: 0 chosen, 1 no feasible point, 2 bad input, 3 internal error\n",
 };
 
 /* Progress bar on stderr: points done, rate, time left; at most ~10 updates a second. */

@@ -27,6 +27,12 @@ static void usage(FILE *out)
     fprintf(out, "usage: aems COMMAND [OPTIONS]   (aems COMMAND --help for its options)\n\n");
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(out, "  %-8s %s\n", commands[i].name, commands[i].help);
+    fprintf(out, "\n  --version  the version (also `aems version`)\n"
+                 "  --help     this text (`aems COMMAND --help`: a command's options; "
+                 "`man aems`)\n"
+                 "exit status: 0 ok, 1 a design verdict or check failed, 2 unusable input, "
+                 "3 internal error\n"
+                 "             (each command's --help says what 1 means for it)\n");
 }
 
 int main(int argc, char **argv)

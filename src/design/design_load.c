@@ -434,9 +434,15 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
     if (is_bad(L, n))
         return -1; /* the schema already said what is wrong with it */
     char *text = text_dup(n); /* the whole number: never cut */
+    /* a spring's lc, p, q and s say which spring ("element 'k1', element 's': ...") */
+    char spring[32] = "";
+    const char *pn = parent && parent->name ? (const char *)parent->name : "";
+    if (!strcmp(pn, "k1") || !strcmp(pn, "k2"))
+        snprintf(spring, sizeof spring, "element '%s', ", pn);
     double v;
     if (!text || !parse_number(text, &v)) {
-        diag_el(L, n, "element '%s': '%s' is not a finite number", name, text ? text : "");
+        diag_el(L, n, "%selement '%s': '%s' is not a finite number", spring, name,
+                text ? text : "");
         free(text);
         return -1;
     }
@@ -447,13 +453,13 @@ static int get_qty(loader *L, xmlNodePtr parent, const char *name, aems_dim dim,
     }
     double si = si_of(dim, &u, v);
     if (!isfinite(si)) {
-        diag_el(L, n, "element '%s': %s%s%s is too large: not a finite number in SI units",
-                name, text, u.unit ? " " : "", u.unit ? u.unit : "");
+        diag_el(L, n, "%selement '%s': %s%s%s is too large: not a finite number in SI units",
+                spring, name, text, u.unit ? " " : "", u.unit ? u.unit : "");
         free(text);
         return -1;
     }
     if (!in_range(si, range)) {
-        diag_el(L, n, "element '%s': %s%s%s %s", name, text, u.unit ? " " : "",
+        diag_el(L, n, "%selement '%s': %s%s%s %s", spring, name, text, u.unit ? " " : "",
              u.unit ? u.unit : "", range_text(range));
         free(text);
         return -1;
