@@ -121,11 +121,16 @@ enum {
 };
 
 typedef struct aems_design_export {
-    char layout[AEMS_DESIGN_NAME_MAX]; /* layout name in meshes/ (default "front-half") */
+    char layout[AEMS_DESIGN_TEXT_MAX]; /* layout name in meshes/ (default "front-half"), or a
+                                    * layout file (a '/' or ".xml"; a design file's relative
+                                    * path is resolved against its folder) */
     unsigned formats;              /* AEMS_FORMAT_* bits (default all) */
     double element_size_m;         /* shell element size (default 0.01 m) */
     char units[AEMS_DESIGN_NAME_MAX]; /* unit system of the decks ("default": each format its own; or si, mm-ms-kg, mm-s-tonne) */
     double wall_gap_m;             /* gap between the bumper and the rigid wall (1 mm) */
+    /* --- additive fields (issue 14) --- */
+    char templates_dir[AEMS_DESIGN_TEXT_MAX]; /* deck templates ("": the embedded ones;
+                                    * `aems run --templates DIR`) */
 } aems_design_export;
 
 typedef struct aems_design_output {

@@ -66,6 +66,10 @@ int aems_layout_read_memory(const char *data, size_t size, const char *name, aem
  * (one member k1p on its own, for validation). */
 int aems_layout_builtin(const char *name, aems_layout *out, aems_error *err);
 
+/* A layout by built-in name, or a layout XML file when ref holds a '/' or ends in ".xml"
+ * (`aems export --layout`, `aems run --layout`, a design file's <layout>). */
+int aems_layout_load(const char *ref, aems_layout *out, aems_error *err);
+
 /* Check a layout: names set and unique, regions 1|2, at least one tube and segment,
  * finite positions, positive bumper thickness when there is a bumper. */
 int aems_layout_check(const aems_layout *l, aems_error *err);

@@ -5,11 +5,13 @@
 #include <string.h>
 
 #include "aems/design.h"
+#include "aems/export.h"
 #include "aems/io.h"
 #include "aems/pipeline.h"
 #include "cli.h"
 
-enum { OPT_OUTPUT = 'o', OPT_TUNING = 1, OPT_MAX_MEMORY, OPT_MAX_TIME };
+enum { OPT_OUTPUT = 'o', OPT_TUNING = 1, OPT_MAX_MEMORY, OPT_MAX_TIME, OPT_FORMAT,
+       OPT_ELEMENT_SIZE, OPT_UNITS, OPT_LAYOUT, OPT_TEMPLATES, OPT_GAP };
 
 static const cli_option options[] = {
     {"output", OPT_OUTPUT, 'o', "OUTDIR", "output folder (default aems-out)"},
@@ -17,11 +19,22 @@ static const cli_option options[] = {
      "LMS springs: paper (F̄s = F̄p/s) or crush (the tubes' envelopes);\n"
      "default: <springs tuning=\"...\"> of the design, else paper"},
     CLI_BUDGET_OPTIONS(OPT_MAX_MEMORY, OPT_MAX_TIME),
+    {NULL, 0, 0, NULL, "The FE export, as aems export takes it (each overrides the design's <export>):"},
+    {"format", OPT_FORMAT, 0, "FMT", "lsdyna, abaqus, calculix, vtu or all (default: <formats>)"},
+    {"element-size", OPT_ELEMENT_SIZE, 0, "M", "target shell edge length (m)"},
+    {"units", OPT_UNITS, 0, "U", "deck units: si, mm-ms-kg, mm-s-tonne or default"},
+    {"layout", OPT_LAYOUT, 0, "NAME|FILE.xml",
+     "front-half, front-half-mirrored, single-column, or a layout file;\n"
+     "the members' counts must match it (a mirrored layout: count 2)"},
+    {"templates", OPT_TEMPLATES, 0, "DIR", "deck templates instead of the embedded ones"},
+    {"gap", OPT_GAP, 0, "M", "distance of the front from the wall (m)"},
     {0},
 };
 
 static const cli_command command = {
-    "run", "[DESIGN.xml] [-o OUTDIR] [--tuning paper|crush]",
+    "run", "[DESIGN.xml] [-o OUTDIR] [--tuning paper|crush] [--format FMT]\n"
+    "                [--element-size M] [--units U] [--layout NAME|FILE.xml] [--templates DIR]\n"
+    "                [--gap M]",
     "  DESIGN.xml  design file (docs/design-file.md); without it the built-in\n"
     "              paper validation case (examples/paper-validation.xml)\n",
     options,
@@ -52,6 +65,57 @@ int aems_cli_run(int argc, char **argv)
                  cli_parse_budget(a.opt[i].name, a.opt[i].value, key == OPT_MAX_TIME,
                                   &budget) != 0)
             return AEMS_EXIT_INPUT;
+    }
+    aems_design_export *ex = &design.export_;
+    /* the export overrides of `aems export`, on top of the design's <export> */
+    for (int i = 0; i < a.n_opts; i++) {
+        const char *name = a.opt[i].name, *v = a.opt[i].value;
+        switch (a.opt[i].key) {
+        case OPT_FORMAT:
+            ex->formats = !strcmp(v, "lsdyna")     ? AEMS_FORMAT_LSDYNA
+                          : !strcmp(v, "abaqus")   ? AEMS_FORMAT_ABAQUS
+                          : !strcmp(v, "calculix") ? AEMS_FORMAT_CALCULIX
+                          : !strcmp(v, "vtu")      ? AEMS_FORMAT_VTU
+                          : !strcmp(v, "all")      ? AEMS_FORMAT_ALL
+                                                   : 0;
+            if (!ex->formats) {
+                fprintf(stderr, "aems run: --format: '%s': use lsdyna, abaqus, calculix, vtu "
+                                "or all\n", v);
+                return AEMS_EXIT_INPUT;
+            }
+            break;
+        case OPT_ELEMENT_SIZE:
+            if (cli_parse_double(name, v, &ex->element_size_m))
+                return AEMS_EXIT_INPUT;
+            break;
+        case OPT_GAP:
+            if (cli_parse_double(name, v, &ex->wall_gap_m))
+                return AEMS_EXIT_INPUT;
+            break;
+        case OPT_UNITS: {
+            aems_unit_system us;
+            aems_error ue;
+            if (strcmp(v, "default") && aems_units_parse(v, &us, &ue) != AEMS_OK) {
+                fprintf(stderr, "aems run: --units: %s (or default)\n", ue.message);
+                return AEMS_EXIT_INPUT;
+            }
+            snprintf(ex->units, sizeof ex->units, "%s", v);
+            break;
+        }
+        case OPT_LAYOUT:
+        case OPT_TEMPLATES: {
+            char *dst = a.opt[i].key == OPT_LAYOUT ? ex->layout : ex->templates_dir;
+            size_t cap = a.opt[i].key == OPT_LAYOUT ? sizeof ex->layout : sizeof ex->templates_dir;
+            if (strlen(v) >= cap) {
+                fprintf(stderr, "aems run: %s: '%s' is longer than %zu characters\n", name, v,
+                        cap - 1);
+                return AEMS_EXIT_INPUT;
+            }
+            memcpy(dst, v, strlen(v) + 1);
+            break;
+        }
+        default: break;
+        }
     }
     if (tuning >= 0)
         design.spring_tuning = tuning;

@@ -876,9 +876,28 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
     aems_error le;
     aems_layout layout;
     xmlNodePtr ln = child(ex, "layout");
-    if (ln && !is_bad(L, ln) && aems_layout_builtin(e->layout, &layout, &le) != AEMS_OK)
+    size_t nl = strlen(e->layout);
+    int is_file = strchr(e->layout, '/') || (nl > 4 && !strcmp(e->layout + nl - 4, ".xml"));
+    const char *slash = strrchr(L->file, '/');
+    if (ln && !is_bad(L, ln) && is_file && e->layout[0] != '/' && slash) {
+        /* a relative layout file is the design file's neighbour */
+        char path[sizeof e->layout];
+        int w = snprintf(path, sizeof path, "%.*s/%s", (int)(slash - L->file), L->file,
+                         e->layout);
+        if (w < 0 || (size_t)w >= sizeof path)
+            diag_el(L, ln, "element 'layout': the path of '%s' beside %s is longer than %zu "
+                    "characters", e->layout, L->file, sizeof path - 1);
+        else
+            memcpy(e->layout, path, (size_t)w + 1);
+    }
+    if (ln && !is_bad(L, ln) && is_file && aems_layout_read_file(e->layout, &layout, &le) != AEMS_OK)
+        diag_el(L, ln, "element 'layout': %s%s%s", strstr(le.message, e->layout) ? "" : e->layout,
+                strstr(le.message, e->layout) ? "" : ": ", le.message);
+    else if (ln && !is_bad(L, ln) && !is_file &&
+             aems_layout_builtin(e->layout, &layout, &le) != AEMS_OK)
         diag_el(L, ln, "element 'layout': no built-in layout '%s' (front-half, "
-             "front-half-mirrored, single-column)", e->layout);
+             "front-half-mirrored, single-column) and not a layout file (a path with '/' or "
+             "ending in .xml)", e->layout);
     aems_unit_system us;
     xmlNodePtr un = child(ex, "units");
     if (un && !is_bad(L, un) && strcmp(e->units, "default") != 0 && aems_units_parse(e->units, &us, &le) != AEMS_OK)
@@ -1009,7 +1028,7 @@ static void check_tubes(loader *L, const aems_design *d)
 {
     aems_layout layout;
     aems_error le;
-    if (aems_layout_builtin(d->export_.layout, &layout, &le) != AEMS_OK)
+    if (aems_layout_load(d->export_.layout, &layout, &le) != AEMS_OK)
         return; /* reported by read_export */
     const aems_design_columns *c = &d->columns;
     for (size_t t = 0; t < layout.n_tubes; t++) {

@@ -385,3 +385,11 @@ int aems_layout_check(const aems_layout *l, aems_error *err)
             return aems_error_set(err, AEMS_EINVAL, "layout %s: CG position not finite", l->name);
     return AEMS_OK;
 }
+
+int aems_layout_load(const char *ref, aems_layout *out, aems_error *err)
+{
+    size_t n = strlen(ref);
+    if (strchr(ref, '/') || (n > 4 && !strcmp(ref + n - 4, ".xml")))
+        return aems_layout_read_file(ref, out, err);
+    return aems_layout_builtin(ref, out, err);
+}

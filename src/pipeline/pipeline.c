@@ -281,7 +281,7 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     aems_layout layout;
     int rc = aems_pipeline_fe_input(&r->design, &r->tuning, &r->columns, &r->fe_in, &e);
     if (rc == AEMS_OK)
-        rc = aems_layout_builtin(r->design.export_.layout, &layout, &e);
+        rc = aems_layout_load(r->design.export_.layout, &layout, &e);
     if (rc == AEMS_OK)
         rc = aems_pipeline_mesh(&r->fe_in, &layout, &r->mesh, &r->mass, &e);
     if (rc != AEMS_OK) {

@@ -156,10 +156,7 @@ int aems_pipeline_fe_model(const aems_design *d, aems_fe_input *in, aems_error *
 
 int aems_pipeline_layout(const char *arg, aems_layout *l, aems_error *err)
 {
-    size_t n = strlen(arg);
-    if (strchr(arg, '/') || (n > 4 && !strcmp(arg + n - 4, ".xml")))
-        return aems_layout_read_file(arg, l, err);
-    return aems_layout_builtin(arg, l, err);
+    return aems_layout_load(arg, l, err);
 }
 
 void aems_pipeline_fit_layout(aems_fe_input *in, const aems_layout *l)

@@ -60,7 +60,9 @@ static int write_decks(const aems_pipeline_result *r, const char *staging, aems_
 {
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE || !r->mesh)
         return AEMS_OK;
-    return aems_pipeline_decks(r->mesh, staging, r->design.export_.formats, NULL, err);
+    aems_export_options o = {0};
+    o.templates_dir = r->design.export_.templates_dir[0] ? r->design.export_.templates_dir : NULL;
+    return aems_pipeline_decks(r->mesh, staging, r->design.export_.formats, &o, err);
 }
 
 /* The files the previous aems run into outdir wrote: the "files" list of its summary.json
