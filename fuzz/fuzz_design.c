@@ -90,7 +90,7 @@ static void check_design(const aems_design *d)
         FUZZ_REQUIRE(m->b_m > 0 && m->h_m > 0 && m->l_m > 0 && m->share > 0 && m->t_m >= 0);
     }
     FUZZ_REQUIRE(terminated(d->export_.layout, sizeof d->export_.layout));
-    FUZZ_REQUIRE(terminated(d->export_.units, sizeof d->export_.units));
+    FUZZ_REQUIRE(aems_units_name(d->export_.units) != NULL);
     FUZZ_REQUIRE(d->export_.element_size_m > 0);
 }
 

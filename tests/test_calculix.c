@@ -430,7 +430,7 @@ static void test_export_single_column(void **state)
 {
     (void)state;
     aems_mesh *m = single_column();
-    char dir[400], path[500];
+    char dir[400], path[700];
     snprintf(dir, sizeof dir, "%s/export1", tmpdir);
     assert_int_equal(mkdir(dir, 0755), 0);
     aems_error err;

@@ -71,9 +71,9 @@ static void test_table5_thin_strong(void **state)
         {"k2pp", 1.0e-3, 0.75, 4.80e-4, 13.093, 0.86078e5},
     };
     for (size_t i = 0; i < 4; i++) {
-        aems_member_input m = member(row[i].name, row[i].l, AEMS_COLUMN_STRONG);
+        aems_member_input m = member(row[i].name, row[i].l, AEMS_AXIS_STRONG);
         aems_column_props p;
-        assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, row[i].t, &p, NULL),
+        assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, row[i].t, &p, NULL),
                          AEMS_OK);
         assert_rel(p.area_m2, row[i].area, 1e-12);
         assert_abs(p.slenderness, row[i].lr, 5e-4);
@@ -82,9 +82,9 @@ static void test_table5_thin_strong(void **state)
         assert_true(p.intermediate);
     }
     /* ε for the thin strong axis by hand: I/A* = h²(h/6 + b/2)/(2(b + h)) = 0.0225·0.07/0.48 */
-    aems_member_input m = member("k1p", 0.35, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k1p", 0.35, AEMS_AXIS_STRONG);
     aems_column_props p;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1.5e-3, &p, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1.5e-3, &p, NULL), AEMS_OK);
     assert_rel(p.radius_m, sqrt(0.0225 * 0.07 / 0.48), 1e-12);
     assert_rel(p.inertia_m4, 1.5e-3 * 0.0225 * 0.07, 1e-12);
 }
@@ -97,9 +97,9 @@ static void test_table5_thin_weak(void **state)
     const double t[3] = {1.5e-3, 1.2e-3, 1.0e-3}, l[3] = {0.35, 0.35, 0.75};
     const double want[3] = {1.29373e5, 1.03498e5, 0.85705e5};
     for (int i = 0; i < 3; i++) {
-        aems_member_input m = member("k", l[i], AEMS_COLUMN_WEAK);
+        aems_member_input m = member("k", l[i], AEMS_AXIS_WEAK);
         aems_column_props p;
-        assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, t[i], &p, NULL), AEMS_OK);
+        assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, t[i], &p, NULL), AEMS_OK);
         assert_rel(p.pcr_N, want[i], 5e-6);
         /* weak thin I = t b²(b/6 + h/2) */
         assert_rel(p.inertia_m4, t[i] * 0.0081 * (0.015 + 0.075), 1e-12);
@@ -113,17 +113,17 @@ static void test_exact_section(void **state)
 {
     (void)state;
     double a, i_s, i_w, a_thin;
-    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_STRONG, 0.09, 0.15, 1.5e-3, &a, &i_s);
-    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_WEAK, 0.09, 0.15, 1.5e-3, NULL, &i_w);
-    aems_section_properties(AEMS_COLUMN_THIN, AEMS_COLUMN_WEAK, 0.09, 0.15, 1.5e-3, &a_thin, NULL);
+    aems_section_properties(AEMS_SECTION_EXACT, AEMS_AXIS_STRONG, 0.09, 0.15, 1.5e-3, &a, &i_s);
+    aems_section_properties(AEMS_SECTION_EXACT, AEMS_AXIS_WEAK, 0.09, 0.15, 1.5e-3, NULL, &i_w);
+    aems_section_properties(AEMS_SECTION_THIN, AEMS_AXIS_WEAK, 0.09, 0.15, 1.5e-3, &a_thin, NULL);
     assert_rel(a, 7.11e-4, 1e-12);
     assert_rel(i_s, 2.28270825e-6, 1e-10);
     assert_rel(i_w, 1.04583825e-6, 1e-10);
     assert_rel(a, a_thin - 4.0 * 1.5e-3 * 1.5e-3, 1e-12);
     /* The axis is chosen by magnitude: swapping b and h swaps nothing for weak/strong. */
     double i_s2, i_w2;
-    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_STRONG, 0.15, 0.09, 1.5e-3, NULL, &i_s2);
-    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_WEAK, 0.15, 0.09, 1.5e-3, NULL, &i_w2);
+    aems_section_properties(AEMS_SECTION_EXACT, AEMS_AXIS_STRONG, 0.15, 0.09, 1.5e-3, NULL, &i_s2);
+    aems_section_properties(AEMS_SECTION_EXACT, AEMS_AXIS_WEAK, 0.15, 0.09, 1.5e-3, NULL, &i_w2);
     assert_rel(i_s2, i_s, 1e-12);
     assert_rel(i_w2, i_w, 1e-12);
     /* eq. 22 closed form and the 1 − a Sy/E = 0 boundary 2π sqrt(C E/Sy) = 214.6 */
@@ -137,14 +137,14 @@ static void test_eta(void **state)
 {
     (void)state;
     aems_material mat = steel();
-    aems_member_input m = member("k1p", 0.35, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k1p", 0.35, AEMS_AXIS_STRONG);
     aems_column_props p1, p2;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1.5e-3, &p1, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1.5e-3, &p1, NULL), AEMS_OK);
     m.eta = 1.25;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1.5e-3, &p2, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1.5e-3, &p2, NULL), AEMS_OK);
     assert_rel(p2.pcr_N, p1.pcr_N / 1.25, 1e-12);
     double t;
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, p1.pcr_N, &t, NULL, NULL),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, p1.pcr_N, &t, NULL, NULL),
                      AEMS_OK);
     assert_rel(t, 1.5e-3 * 1.25, 1e-12);
 }
@@ -183,7 +183,7 @@ static void test_inverse_round_trip(void **state)
                             assert_int_equal(aems_column_forward(&m, (aems_section_model)model,
                                                                  &mat, t2, &q, NULL), AEMS_OK);
                             assert_rel(q.pcr_N, p.pcr_N, 1e-9);
-                            if (model == AEMS_COLUMN_THIN)
+                            if (model == AEMS_SECTION_THIN)
                                 assert_int_equal(iters, 0);
                             else
                                 assert_true(iters >= 1 && iters <= 30);
@@ -198,15 +198,15 @@ static void test_exact_iteration(void **state)
 {
     (void)state;
     aems_material mat = steel();
-    aems_member_input m = member("k1p", 0.35, AEMS_COLUMN_WEAK);
+    aems_member_input m = member("k1p", 0.35, AEMS_AXIS_WEAK);
     double t;
     int iters = 0;
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_EXACT, &mat, 1.2e5, &t, &iters, NULL),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_EXACT, &mat, 1.2e5, &t, &iters, NULL),
                      AEMS_OK);
     assert_true(iters >= 2 && iters <= 8);
     assert_true(t > 0.0 && t < 0.25 * (m.b_m + m.h_m)); /* the smaller root */
     aems_column_props p;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, t, &p, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, t, &p, NULL), AEMS_OK);
     /* eq. 18 at ε(t): A* (1 − a Sy/E) Sy = η P̄cr, with a = (l/ε)²/(4π² C) */
     double a = p.slenderness * p.slenderness / (4.0 * M_PI * M_PI);
     assert_rel(p.area_m2 * mat.sy_Pa * (1.0 - a * mat.sy_Pa / mat.e_Pa), 1.2e5, 1e-11);
@@ -221,7 +221,7 @@ static void test_inverse_errors(void **state)
 {
     (void)state;
     aems_material mat = steel();
-    aems_member_input m = member("k1p", 0.35, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k1p", 0.35, AEMS_AXIS_STRONG);
     aems_error err;
     double t;
     /* Largest load of the exact section: the solid limit t = 45 mm, A* = bh = 0.0135 m²,
@@ -229,46 +229,46 @@ static void test_inverse_errors(void **state)
     double x = mat.sy_Pa * 0.35 / (2.0 * M_PI * sqrt(1.875e-3));
     double p_solid = 0.0135 * (mat.sy_Pa - x * x / mat.e_Pa);
     double t_max;
-    assert_rel(aems_column_max_load(&m, AEMS_COLUMN_EXACT, &mat, &t_max), p_solid, 1e-9);
+    assert_rel(aems_column_max_load(&m, AEMS_SECTION_EXACT, &mat, &t_max), p_solid, 1e-9);
     assert_rel(t_max, 0.045, 1e-6);
     assert_rel(p_solid, 2.42655e6, 5e-6);
 
     /* No real root: A* > (b + h)²/4 = 0.0144 m² */
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_EXACT, &mat, 1e7, &t, NULL, &err),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_EXACT, &mat, 1e7, &t, NULL, &err),
                      AEMS_EINVAL);
     assert_contains(err.message, "member k1p");
     assert_contains(err.message, "no real root");
     assert_contains(err.message, "2.42655e+06 N");
     /* Between bh and (b + h)²/4: a real root, but t ≥ min(b, h)/2 */
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_EXACT, &mat, 2.5e6, &t, NULL, &err),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_EXACT, &mat, 2.5e6, &t, NULL, &err),
                      AEMS_EINVAL);
     assert_contains(err.message, "t ≥ min(b, h)/2");
     assert_contains(err.message, "2.42655e+06 N");
     /* Thin model: t = A* /(2(b + h)) beyond 45 mm; largest load at t = 45 mm is linear in t */
     aems_column_props p;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1.5e-3, &p, NULL), AEMS_OK);
-    assert_rel(aems_column_max_load(&m, AEMS_COLUMN_THIN, &mat, NULL), p.pcr_N * 30.0, 1e-9);
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, 5e6, &t, NULL, &err),
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1.5e-3, &p, NULL), AEMS_OK);
+    assert_rel(aems_column_max_load(&m, AEMS_SECTION_THIN, &mat, NULL), p.pcr_N * 30.0, 1e-9);
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, 5e6, &t, NULL, &err),
                      AEMS_EINVAL);
     assert_contains(err.message, "member k1p");
     assert_contains(err.message, "t ≥ min(b, h)/2");
     assert_contains(err.message, "3.88485e+06 N");
     /* l/ε beyond 2π sqrt(C E/Sy) = 214.6: l = 15 m, l/ε = 261.9: no thickness carries load */
     m.l_m = 15.0;
-    assert_true(aems_column_max_load(&m, AEMS_COLUMN_THIN, &mat, NULL) < 0.0);
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, 1e5, &t, NULL, &err),
+    assert_true(aems_column_max_load(&m, AEMS_SECTION_THIN, &mat, NULL) < 0.0);
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, 1e5, &t, NULL, &err),
                      AEMS_EDESIGN);
     assert_contains(err.message, "member k1p");
     assert_contains(err.message, "no load at any thickness");
     /* non-positive / non-finite targets and inputs */
     m.l_m = 0.35;
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, -1.0, &t, NULL, &err),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, -1.0, &t, NULL, &err),
                      AEMS_EINVAL);
     assert_contains(err.message, "target");
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, NAN, &t, NULL, &err),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, NAN, &t, NULL, &err),
                      AEMS_EINVAL);
     m.h_m = INFINITY;
-    assert_int_equal(aems_column_inverse(&m, AEMS_COLUMN_THIN, &mat, 1e5, &t, NULL, &err),
+    assert_int_equal(aems_column_inverse(&m, AEMS_SECTION_THIN, &mat, 1e5, &t, NULL, &err),
                      AEMS_EINVAL);
     assert_contains(err.message, "h_m");
 }
@@ -277,24 +277,24 @@ static void test_forward_errors(void **state)
 {
     (void)state;
     aems_material mat = steel();
-    aems_member_input m = member("k2p", 0.75, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k2p", 0.75, AEMS_AXIS_STRONG);
     aems_column_props p;
     aems_error err;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 0.045, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 0.045, &p, &err), AEMS_EINVAL);
     assert_contains(err.message, "member k2p");
     assert_contains(err.message, "min(b, h)/2 = 45 mm");
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, 0.0, &p, &err), AEMS_EINVAL);
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, NAN, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, 0.0, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, NAN, &p, &err), AEMS_EINVAL);
     m.b_m = -0.09;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
     assert_contains(err.message, "b_m = -0.09");
     m.b_m = 0.09;
     m.c_end = 0.0;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
     assert_contains(err.message, "c_end");
     m.c_end = 1.0;
     mat.e_Pa = NAN;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_EXACT, &mat, 1e-3, &p, &err), AEMS_EINVAL);
     assert_contains(err.message, "e_Pa");
 }
 
@@ -307,10 +307,10 @@ static void test_forward_beyond_zero_load(void **state)
     aems_material mat = steel();
     /* thin, strong: ε² = h²(h/6 + b/2)/(2(b + h)) = 0.0225 * 0.07 / 0.48 m² */
     double radius = sqrt(0.0225 * 0.07 / 0.48);
-    aems_member_input m = member("k2p", 14.0, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k2p", 14.0, AEMS_AXIS_STRONG);
     aems_column_props p;
     aems_error err;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1e-3, &p, &err),
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1e-3, &p, &err),
                      AEMS_EDESIGN);
     assert_rel(14.0 / radius, 244.404037, 1e-8);
     assert_contains(err.message, "member k2p: slenderness l/ε = 244.4 exceeds the limit "
@@ -321,7 +321,7 @@ static void test_forward_beyond_zero_load(void **state)
     assert_contains(err.message, "shorten l to at most 8.693 m");
     /* just inside 2π√(CE/Sy): still a load, the verdict (not the law) flags it */
     m.l_m = 214.0 * radius;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1e-3, &p, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1e-3, &p, NULL), AEMS_OK);
     assert_true(p.pcr_N > 0.0 && !p.intermediate);
 
     /* Table 5 evaluated with k2p 14 m long: the design names k2p, exit-1 class */
@@ -341,9 +341,9 @@ static void test_slender_flag(void **state)
 {
     (void)state;
     aems_material mat = steel();
-    aems_member_input m = member("k2p", 10.0, AEMS_COLUMN_STRONG);
+    aems_member_input m = member("k2p", 10.0, AEMS_AXIS_STRONG);
     aems_column_props p;
-    assert_int_equal(aems_column_forward(&m, AEMS_COLUMN_THIN, &mat, 1e-3, &p, NULL), AEMS_OK);
+    assert_int_equal(aems_column_forward(&m, AEMS_SECTION_THIN, &mat, 1e-3, &p, NULL), AEMS_OK);
     assert_abs(p.slenderness, 10.0 / sqrt(0.0225 * 0.07 / 0.48), 1e-9);
     assert_true(p.slenderness > p.slenderness_limit);
     assert_false(p.intermediate);
@@ -357,19 +357,19 @@ static void test_gauge_snap(void **state)
     int clamped = -1;
     assert_rel(aems_gauge_snap(&g, 1.2345e-3, &clamped), 1.2345e-3, 0.0); /* none */
     assert_int_equal(clamped, 0);
-    g.kind = AEMS_COLUMN_GAUGE_STEP;
+    g.kind = AEMS_GAUGE_STEP;
     g.step_m = 0.05e-3;
     assert_rel(aems_gauge_snap(&g, 1.26e-3, NULL), 1.25e-3, 1e-12);
     assert_rel(aems_gauge_snap(&g, 1.28e-3, NULL), 1.30e-3, 1e-12);
     assert_rel(aems_gauge_snap(&g, 1.2e-3, NULL), 1.2e-3, 1e-12);   /* already a gauge */
     assert_rel(aems_gauge_snap(&g, 0.01e-3, NULL), 0.05e-3, 1e-12); /* at least one step */
-    g.round = AEMS_COLUMN_GAUGE_UP;
+    g.round = AEMS_ROUND_UP;
     assert_rel(aems_gauge_snap(&g, 1.26e-3, NULL), 1.30e-3, 1e-12);
     assert_rel(aems_gauge_snap(&g, 1.2e-3, NULL), 1.2e-3, 1e-12); /* not bumped by rounding */
     assert_rel(aems_gauge_snap(&g, 1.5e-3, NULL), 1.5e-3, 1e-12);
 
-    g.kind = AEMS_COLUMN_GAUGE_LIST;
-    g.round = AEMS_COLUMN_GAUGE_NEAREST;
+    g.kind = AEMS_GAUGE_LIST;
+    g.round = AEMS_ROUND_NEAREST;
     const double list[] = {2.0e-3, 1.0e-3, 1.5e-3, 0.75e-3}; /* unsorted on purpose */
     g.n_list = 4;
     memcpy(g.list_m, list, sizeof list);
@@ -379,7 +379,7 @@ static void test_gauge_snap(void **state)
     assert_rel(aems_gauge_snap(&g, 1.75e-3, NULL), 2.0e-3, 1e-12); /* a tie goes thicker */
     assert_rel(aems_gauge_snap(&g, 2.5e-3, &clamped), 2.0e-3, 1e-12);
     assert_int_equal(clamped, 1);
-    g.round = AEMS_COLUMN_GAUGE_UP;
+    g.round = AEMS_ROUND_UP;
     assert_rel(aems_gauge_snap(&g, 1.01e-3, &clamped), 1.5e-3, 1e-12);
     assert_int_equal(clamped, 0);
     assert_rel(aems_gauge_snap(&g, 1.0e-3, NULL), 1.0e-3, 1e-12);
@@ -393,7 +393,7 @@ static void test_gauge_snap(void **state)
     assert_contains(err.message, "entry 3");
     g.n_list = 0;
     assert_int_equal(aems_gauge_check(&g, &err), AEMS_EINVAL);
-    g.kind = AEMS_COLUMN_GAUGE_STEP;
+    g.kind = AEMS_GAUGE_STEP;
     g.step_m = 0.0;
     assert_int_equal(aems_gauge_check(&g, &err), AEMS_EINVAL);
     assert_contains(err.message, "step");
@@ -405,15 +405,15 @@ static void test_names(void **state)
     aems_section_model s;
     aems_axis a;
     assert_int_equal(aems_section_model_parse("thin", &s), AEMS_OK);
-    assert_int_equal(s, AEMS_COLUMN_THIN);
+    assert_int_equal(s, AEMS_SECTION_THIN);
     assert_int_equal(aems_section_model_parse("exact", &s), AEMS_OK);
-    assert_int_equal(s, AEMS_COLUMN_EXACT);
+    assert_int_equal(s, AEMS_SECTION_EXACT);
     assert_int_equal(aems_section_model_parse("Thin", &s), AEMS_EINVAL);
     assert_int_equal(aems_axis_parse("strong", &a), AEMS_OK);
-    assert_int_equal(a, AEMS_COLUMN_STRONG);
+    assert_int_equal(a, AEMS_AXIS_STRONG);
     assert_int_equal(aems_axis_parse("", &a), AEMS_EINVAL);
-    assert_string_equal(aems_section_model_name(AEMS_COLUMN_THIN), "thin");
-    assert_string_equal(aems_axis_name(AEMS_COLUMN_WEAK), "weak");
+    assert_string_equal(aems_section_model_name(AEMS_SECTION_THIN), "thin");
+    assert_string_equal(aems_axis_name(AEMS_AXIS_WEAK), "weak");
 }
 
 int main(void)

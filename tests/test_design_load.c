@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "aems/design.h"
+#include "aems/pipeline.h"
 
 /* err as the one line aems prints ("FILE:LINE: error: MESSAGE" when it names a file) */
 static const char *errtext(const aems_error *e)
@@ -268,6 +269,40 @@ static void test_base_loads_and_converts(void **state)
     assert_int_equal(d.columns.axis, AEMS_AXIS_WEAK);
     assert_true(d.columns.matching_tolerance == 0.01);
     assert_int_equal(d.export_.formats, AEMS_FORMAT_ALL);
+}
+
+/* One vocabulary (issue 11 item 6): the deck unit system is an enum from load time on (an
+ * alias reads as its system), and a member name of 40 characters reaches the column design
+ * whole (the column layer's names were cut at 31 characters, the design's at 63). */
+static void test_one_vocabulary(void **state)
+{
+    (void)state;
+    static const char long_name[] = "k1p_a_member_name_of_forty_characters_xx";
+    assert_int_equal(strlen(long_name), 40);
+    char to[64];
+    snprintf(to, sizeof to, "name=\"%s\"", long_name);
+    char *s = variant("name=\"k1p\"", to, "  <export><units>mm-s-t-N-MPa</units></export>\n");
+    static aems_design d;
+    aems_design_diags g;
+    aems_error e;
+    int rc = load_text(s, &d, &g, &e);
+    free(s);
+    if (rc != AEMS_OK)
+        fail_msg("%s", g.n ? g.items[0].message : e.message);
+    assert_int_equal(d.export_.units, AEMS_UNITS_MM_S_TONNE);
+    assert_string_equal(aems_units_name(d.export_.units), "mm-s-tonne");
+    assert_string_equal(d.columns.members[0].name, long_name);
+    aems_lms_tuning t;
+    memset(&t, 0, sizeof t);
+    static aems_column_input in;
+    aems_pipeline_column_input(&d, &t, &in);
+    assert_string_equal(in.members[0].name, long_name);
+    assert_int_equal(in.section, d.columns.section);
+    assert_string_equal(aems_section_model_name(in.section), "exact");
+    assert_string_equal(aems_axis_name(in.members[0].axis), "weak");
+    assert_string_equal(aems_gauge_round_name(AEMS_ROUND_UP), "up");
+    assert_string_equal(aems_gauge_kind_name(AEMS_GAUGE_LIST), "list");
+    assert_string_equal(aems_axis_name(7), "?");
 }
 
 /* The built-in default case is the paper-validation example, field for field. */
@@ -634,6 +669,7 @@ int main(void)
         cmocka_unit_test(test_long_numbers_read_whole),
         cmocka_unit_test(test_cr_line_ends_and_utf32),
         cmocka_unit_test(test_base_loads_and_converts),
+        cmocka_unit_test(test_one_vocabulary),
         cmocka_unit_test(test_validation_example_is_default),
         cmocka_unit_test(test_preliminary_example_sweeps),
         cmocka_unit_test(test_all_errors_at_once),

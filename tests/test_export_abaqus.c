@@ -81,7 +81,7 @@ static void test_deck(void **state)
     double kg = 0;
     for (size_t i = 0; i < aems_mesh_part_count(m); i++) {
         const aems_mesh_part *pt = aems_mesh_part_get(m, i);
-        char hdr[128];
+        char hdr[2 * AEMS_NAME_MAX + 64];
         snprintf(hdr, sizeof hdr, "*ELEMENT, TYPE=S4R, ELSET=%s\n", pt->label);
         const char *e = strstr(mesh, hdr);
         assert_non_null(e);

@@ -96,7 +96,7 @@ static void test_table5_weak_ratio(void **state)
     aems_column_input_table5(&in);
     set_table4_targets(&in);
     for (size_t i = 0; i < in.n_members; i++)
-        in.members[i].axis = AEMS_COLUMN_WEAK;
+        in.members[i].axis = AEMS_AXIS_WEAK;
     assert_int_equal(aems_column_design(&in, &result, NULL), AEMS_OK);
     assert_rel(result.matching.exact.pcr2_over_pcr1, 0.73607, 5e-6);
 }
@@ -122,7 +122,7 @@ static void test_sizing_targets(void **state)
             assert_rel(m->target_pcr_N, want, 1e-12);
             assert_rel(m->pcr_N, want, 1e-9);
             assert_rel(m->fp_share, in.members[i].share, 1e-9);
-            if (model == AEMS_COLUMN_THIN)
+            if (model == AEMS_SECTION_THIN)
                 assert_int_equal(m->iterations, 0);
             else
                 assert_true(m->iterations >= 1 && m->iterations <= 8);
@@ -195,7 +195,7 @@ static void test_design_gauges(void **state)
     aems_column_input in;
     aems_column_input_validation(&in);
     set_table4_targets(&in);
-    in.gauge.kind = AEMS_COLUMN_GAUGE_STEP;
+    in.gauge.kind = AEMS_GAUGE_STEP;
     in.gauge.step_m = 0.05e-3;
     aems_error err;
     assert_int_equal(aems_column_design(&in, &result, &err), AEMS_OK);
@@ -315,7 +315,7 @@ static void test_input_errors(void **state)
         else if (!strcmp(w, "su_low")) in.material.su_Pa = 100e6;
         else if (!strcmp(w, "nu")) in.material.nu = 0.7;
         else if (!strcmp(w, "tol")) in.tolerance = -0.01;
-        else if (!strcmp(w, "gauge")) in.gauge.kind = AEMS_COLUMN_GAUGE_STEP;
+        else if (!strcmp(w, "gauge")) in.gauge.kind = AEMS_GAUGE_STEP;
         aems_error err;
         result.n_members = 99;
         int rc = aems_column_design(&in, &result, &err);

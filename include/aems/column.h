@@ -17,40 +17,22 @@
  * The targets F̄p,1 and F̄p,2 come in as plain numbers (N): the caller copies them from
  * aems_lms_tuning (spring[0].fp_N, spring[1].fp_N); this stage never reaches into the LMS.
  * Units: SI throughout (m, m², m⁴, N, Pa, kg/m³).
- * Names carry the aems_column_ / AEMS_COLUMN_ prefix so that this header can be included
- * beside aems/design.h (the design file), whose own enums map onto these one to one. */
+ * The section model, axis and gauge enums are aems/section.h's, the design file's too
+ * (issue 11: one vocabulary); names are at most AEMS_NAME_MAX (error.h) like every name. */
 #ifndef AEMS_COLUMN_H
 #define AEMS_COLUMN_H
 
 #include <stddef.h>
 
 #include "aems/error.h"
+#include "aems/section.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define AEMS_MEMBER_NAME_MAX 32      /* including the terminating NUL */
 #define AEMS_COLUMN_MAX_MEMBERS 16
 #define AEMS_GAUGE_LIST_MAX 64
-
-/* Section model: one law used both forward and inverse, so the inverse round-trips. */
-typedef enum aems_section_model {
-    AEMS_COLUMN_EXACT = 0, /* A* = bh − (b−2t)(h−2t); I of the hollow rectangle (default) */
-    AEMS_COLUMN_THIN = 1   /* A* = 2t(b+h); thin-wall I (the paper's Table 5) */
-} aems_section_model;
-
-/* Bending axis for ε = sqrt(I/A*). */
-typedef enum aems_axis {
-    AEMS_COLUMN_WEAK = 0,   /* bending about the axis of the smaller I (default, conservative) */
-    AEMS_COLUMN_STRONG = 1  /* the larger I: what reproduces the paper's Table 5 */
-} aems_axis;
-
-/* "exact"/"thin" and "weak"/"strong"; parse returns AEMS_OK or AEMS_EINVAL. */
-const char *aems_section_model_name(int model);
-int aems_section_model_parse(const char *s, aems_section_model *out);
-const char *aems_axis_name(int axis);
-int aems_axis_parse(const char *s, aems_axis *out);
 
 /* Column material (one per design). */
 typedef struct aems_material {
@@ -64,7 +46,7 @@ typedef struct aems_material {
 
 /* One energy-absorbing member (or `count` identical ones). */
 typedef struct aems_member_input {
-    char name[AEMS_MEMBER_NAME_MAX]; /* "k1p", "k1ppp", "k2p", "k2pp" or a layout's own name */
+    char name[AEMS_NAME_MAX]; /* "k1p", "k1ppp", "k2p", "k2pp" or a layout's own name */
     int region;                      /* 1 (interior, k1) or 2 (foremost, k2) */
     double b_m;                      /* outer width b */
     double h_m;                      /* outer height h */
@@ -78,23 +60,11 @@ typedef struct aems_member_input {
     double t_given_m;                /* > 0: evaluate this thickness (forward); 0: size it */
 } aems_member_input;
 
-/* Sheet gauges available for the wall thickness. */
-typedef enum aems_gauge_kind {
-    AEMS_COLUMN_GAUGE_NONE = 0, /* no snapping: t_snapped = t */
-    AEMS_COLUMN_GAUGE_STEP = 1, /* multiples of step_m */
-    AEMS_COLUMN_GAUGE_LIST = 2  /* one of list_m[0..n_list) */
-} aems_gauge_kind;
-
-typedef enum aems_gauge_round {
-    AEMS_COLUMN_GAUGE_NEAREST = 0, /* the nearest gauge (default) */
-    AEMS_COLUMN_GAUGE_UP = 1       /* the next gauge ≥ t (never thinner than sized) */
-} aems_gauge_round;
-
 typedef struct aems_gauge_rule {
     aems_gauge_kind kind;
     aems_gauge_round round;
-    double step_m;                       /* AEMS_COLUMN_GAUGE_STEP, e.g. 0.05e-3 */
-    size_t n_list;                       /* AEMS_COLUMN_GAUGE_LIST */
+    double step_m;                       /* AEMS_GAUGE_STEP, e.g. 0.05e-3 */
+    size_t n_list;                       /* AEMS_GAUGE_LIST */
     double list_m[AEMS_GAUGE_LIST_MAX];  /* any order, each > 0 */
 } aems_gauge_rule;
 
@@ -167,7 +137,7 @@ double aems_column_max_load(const aems_member_input *m, aems_section_model model
 int aems_gauge_check(const aems_gauge_rule *g, aems_error *err);
 
 /* The gauge for thickness t under the rule (never 0: at least the thinnest gauge). With
- * AEMS_COLUMN_GAUGE_NONE returns t. *clamped (nullable) is set to 1 when t lies beyond the
+ * AEMS_GAUGE_NONE returns t. *clamped (nullable) is set to 1 when t lies beyond the
  * thickest gauge of a list (the result is then thinner than t even with _GAUGE_UP). */
 double aems_gauge_snap(const aems_gauge_rule *g, double t_m, int *clamped);
 
@@ -182,7 +152,7 @@ enum {
 const char *aems_column_warning_text(unsigned flag);
 
 typedef struct aems_member_result {
-    char name[AEMS_MEMBER_NAME_MAX];
+    char name[AEMS_NAME_MAX];
     int region;                 /* 1 or 2 */
     long count;
     double b_m, h_m, l_m;

@@ -205,7 +205,7 @@ void aems_crush_design_options_default(aems_crush_design_options *o);
 
 /* One member of a sized column design at its gauge thickness. */
 typedef struct aems_crush_member_check {
-    char name[AEMS_MEMBER_NAME_MAX];
+    char name[AEMS_NAME_MAX];
     int region;
     long count;
     double t_m;                /* the gauge t_snapped */

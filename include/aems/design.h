@@ -18,12 +18,13 @@
 
 #include "aems/error.h"
 #include "aems/lms.h"
+#include "aems/section.h"
+#include "aems/units.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define AEMS_DESIGN_NAME_MAX 64
 #define AEMS_DESIGN_TEXT_MAX 256
 #define AEMS_DESIGN_MAX_MEMBERS 16
 #define AEMS_DESIGN_MAX_GAUGES 64
@@ -59,7 +60,7 @@ typedef struct aems_design_sweep {
 
 /* Column material (paper Table 5: Sy 180 MPa, E 210 GPa). */
 typedef struct aems_design_material {
-    char name[AEMS_DESIGN_NAME_MAX];
+    char name[AEMS_NAME_MAX];
     double sy_Pa;                  /* yield strength Sy */
     double su_Pa;                  /* ultimate strength Su (0 = not given) */
     double e_Pa;                   /* elastic modulus E */
@@ -67,19 +68,10 @@ typedef struct aems_design_material {
     double density_kg_per_m3;
 } aems_design_material;
 
-typedef enum aems_design_section { AEMS_SECTION_EXACT = 0, AEMS_SECTION_THIN = 1 } aems_design_section;
-typedef enum aems_design_axis_kind { AEMS_AXIS_WEAK = 0, AEMS_AXIS_STRONG = 1 } aems_design_axis_kind;
-typedef enum aems_design_gauge_mode {
-    AEMS_GAUGE_NONE = 0,           /* keep the exact thickness */
-    AEMS_GAUGE_STEP = 1,           /* snap to a multiple of step_m */
-    AEMS_GAUGE_LIST = 2            /* snap to one of list_m[] */
-} aems_design_gauge_mode;
-typedef enum aems_design_rounding { AEMS_ROUND_NEAREST = 0, AEMS_ROUND_UP = 1 } aems_design_rounding;
-
 /* The sheet-gauge rule (column-design spec "Inverse"). */
 typedef struct aems_design_gauge {
-    int mode;                      /* aems_design_gauge_mode */
-    int rounding;                  /* aems_design_rounding */
+    int mode;                      /* aems_gauge_kind (section.h) */
+    int rounding;                  /* aems_gauge_round (section.h) */
     double step_m;
     size_t n_list;
     double list_m[AEMS_DESIGN_MAX_GAUGES]; /* ascending */
@@ -87,13 +79,13 @@ typedef struct aems_design_gauge {
 
 /* One energy-absorbing member (a thin-walled rectangular column, n identical copies). */
 typedef struct aems_design_member {
-    char name[AEMS_DESIGN_NAME_MAX]; /* k1p, k1ppp, k2p, k2pp or a layout's own name */
+    char name[AEMS_NAME_MAX]; /* k1p, k1ppp, k2p, k2pp or a layout's own name */
     int region;                    /* 1 interior (k1), 2 foremost (k2) */
     int count;                     /* n identical members (default 1) */
     double b_m, h_m;               /* outer width and height */
     double l_m;                    /* length; the design file may omit it: Lc of the region */
     double share;                  /* share of the region's F̄p carried by all n copies */
-    int axis;                      /* aems_design_axis_kind (default: the columns' axis) */
+    int axis;                      /* aems_axis (section.h; default: the columns' axis) */
     double t_m;                    /* given thickness (forward evaluation), 0 = size it */
     int line;                      /* line of the <member> element in the file (0: built in) */
 } aems_design_member;
@@ -101,8 +93,8 @@ typedef struct aems_design_member {
 /* The column design stage input (eqs. 16–24). */
 typedef struct aems_design_columns {
     aems_design_material material;
-    int section;                   /* aems_design_section (default exact) */
-    int axis;                      /* aems_design_axis_kind (default weak) */
+    int section;                   /* aems_section_model (section.h; default exact) */
+    int axis;                      /* aems_axis (section.h; default weak) */
     double end_condition_c;        /* C (default 1) */
     double eta;                    /* strain-hardening factor (default 1) */
     double matching_tolerance;     /* relative, default 0.01 */
@@ -126,7 +118,8 @@ typedef struct aems_design_export {
                                     * path is resolved against its folder) */
     unsigned formats;              /* AEMS_FORMAT_* bits (default all) */
     double element_size_m;         /* shell element size (default 0.01 m) */
-    char units[AEMS_DESIGN_NAME_MAX]; /* unit system of the decks ("default": each format its own; or si, mm-ms-kg, mm-s-tonne) */
+    aems_unit_system units;        /* unit system of the decks, parsed at load time (units.h;
+                                    * AEMS_UNITS_DEFAULT: each format its own) */
     double wall_gap_m;             /* gap between the bumper and the rigid wall (1 mm) */
     /* --- additive fields (issue 14) --- */
     char templates_dir[AEMS_DESIGN_TEXT_MAX]; /* deck templates ("": the embedded ones;
@@ -231,9 +224,6 @@ void aems_design_diags_print(const aems_design_diags *diags, const char *file, F
  * the LMS case, the axes, members, shares of each region summing to 1, member lengths. */
 int aems_design_check(const aems_design *d, aems_error *err);
 
-/* Names used in files and reports. */
-const char *aems_design_section_name(int section);    /* "exact", "thin" */
-const char *aems_design_axis_name(int axis);          /* "weak", "strong" */
 
 #ifdef __cplusplus
 }

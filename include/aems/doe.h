@@ -59,11 +59,10 @@ const char *aems_doe_solver_name(int solver); /* "none", "calculix", "openradios
 #define AEMS_DOE_MAX_FACTORS 8
 #define AEMS_DOE_MAX_LEVELS 64
 #define AEMS_DOE_MAX_POINTS 10000
-#define AEMS_DOE_NAME_MAX 64
 
 typedef struct aems_doe_factor {
     int quantity;                  /* aems_doe_quantity */
-    char member[AEMS_DOE_NAME_MAX];/* AEMS_DOE_THICKNESS: the member's name */
+    char member[AEMS_NAME_MAX];/* AEMS_DOE_THICKNESS: the member's name */
     char unit[16];                 /* written with the value; "" for ratios */
     size_t n_levels;               /* levels given (or from/to/count expanded) */
     double levels[AEMS_DOE_MAX_LEVELS];

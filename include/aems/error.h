@@ -26,7 +26,10 @@ typedef enum aems_status {
 
 #define AEMS_ERROR_MSG_MAX 1024
 #define AEMS_ERROR_FILE_MAX 4096   /* PATH_MAX of Linux */
-#define AEMS_ERROR_SUBJECT_MAX 64  /* AEMS_DESIGN_NAME_MAX: an element, member or field name */
+/* The one length limit of a name, NUL included: members, tubes, layouts, materials, elements
+ * and fields, in the design file, the column design, the mesh and the errors alike. */
+#define AEMS_NAME_MAX 64
+#define AEMS_ERROR_SUBJECT_MAX AEMS_NAME_MAX /* an element, member or field name */
 
 /* What the subject of an error names. */
 typedef enum aems_error_subject_kind {

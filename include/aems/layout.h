@@ -19,7 +19,6 @@
 extern "C" {
 #endif
 
-#define AEMS_NAME_MAX 32          /* member/tube/layout names, NUL included */
 #define AEMS_LAYOUT_MAX_TUBES 8
 #define AEMS_LAYOUT_MAX_SEGMENTS 8 /* members along one tube */
 

@@ -20,6 +20,10 @@ extern "C" {
 
 #define AEMS_G_M_PER_S2 9.81
 
+/* The most samples one run records (history, uniform a1): 1e7, checked before the run. The
+ * one definition: the LMS stage refuses more, the design loader says so at load time. */
+#define AEMS_LMS_MAX_SAMPLES 1e7
+
 /* Crush characteristics of one nonlinear spring (paper Fig. 2b, Table 2). */
 typedef struct aems_spring_params {
     double lc_m; /* crushable length Lc */

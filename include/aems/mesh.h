@@ -27,6 +27,7 @@
 
 #include "aems/error.h"
 #include "aems/layout.h"
+#include "aems/units.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,30 +36,6 @@ extern "C" {
 #define AEMS_FE_MAX_MEMBERS 16
 #define AEMS_FE_MAX_CURVE 16
 #define AEMS_FE_TITLE_MAX 80
-
-/* Consistent unit systems of the decks. AEMS_UNITS_DEFAULT lets each format use its own
- * default: LS-DYNA/OpenRadioss mm-ms-kg-kN-GPa, Abaqus mm-s-tonne-N-MPa, VTU SI. */
-typedef enum aems_unit_system {
-    AEMS_UNITS_DEFAULT = 0,
-    AEMS_UNITS_SI,        /* m, s, kg, N, Pa */
-    AEMS_UNITS_MM_MS_KG,  /* mm, ms, kg, kN, GPa */
-    AEMS_UNITS_MM_S_TONNE /* mm, s, tonne, N, MPa */
-} aems_unit_system;
-
-/* Factors from SI to a unit system: value_in_units = value_SI * factor. */
-typedef struct aems_unit_scale {
-    double length, time, mass;   /* m -> L, s -> T, kg -> M */
-    double velocity, force, stress, density, energy;
-    const char *name;            /* "SI", "mm-ms-kg", "mm-s-tonne" */
-    const char *description;     /* "length mm, time ms, mass kg, force kN, stress GPa" */
-} aems_unit_scale;
-
-/* The scale of a unit system (AEMS_UNITS_DEFAULT is taken as SI here). */
-aems_unit_scale aems_units_scale(aems_unit_system u);
-
-/* Parse "si", "mm-ms-kg" (also "mm-ms-kg-kN-GPa"), "mm-s-tonne" (also "mm-s-t-N-MPa").
- * Returns AEMS_EINVAL with the accepted names in the message. */
-int aems_units_parse(const char *s, aems_unit_system *out, aems_error *err);
 
 /* A sized energy-absorbing member: a thin-walled rectangular tube b x h (outer), wall t. */
 typedef struct aems_fe_member {

@@ -179,7 +179,7 @@ static int parse_gauge_list(const char *opt, const char *list, aems_gauge_rule *
     char *copy = strdup(list), *save = NULL;
     if (!copy)
         return -1;
-    g->kind = AEMS_COLUMN_GAUGE_LIST;
+    g->kind = AEMS_GAUGE_LIST;
     g->n_list = 0;
     int rc = 0;
     for (char *tok = strtok_r(copy, ",", &save); tok && !rc; tok = strtok_r(NULL, ",", &save)) {
@@ -268,14 +268,14 @@ static int apply_option(int key, const char *a, const char *v, aems_lms_case *c,
     }
     case OPT_COUNT: return for_each_pair(a, v, set_count, in);
     case OPT_GAUGE_STEP:
-        in->gauge.kind = AEMS_COLUMN_GAUGE_STEP;
+        in->gauge.kind = AEMS_GAUGE_STEP;
         return cli_parse_double(a, v, &in->gauge.step_m);
     case OPT_GAUGE_LIST: return parse_gauge_list(a, v, &in->gauge);
     case OPT_GAUGE_ROUND:
         if (!strcmp(v, "nearest"))
-            in->gauge.round = AEMS_COLUMN_GAUGE_NEAREST;
+            in->gauge.round = AEMS_ROUND_NEAREST;
         else if (!strcmp(v, "up"))
-            in->gauge.round = AEMS_COLUMN_GAUGE_UP;
+            in->gauge.round = AEMS_ROUND_UP;
         else {
             fprintf(stderr, "aems design: %s: '%s' is not nearest|up\n", a, v);
             return -1;

@@ -93,13 +93,13 @@ int aems_cli_run(int argc, char **argv)
                 return AEMS_EXIT_INPUT;
             break;
         case OPT_UNITS: {
-            aems_unit_system us;
+            aems_unit_system us = AEMS_UNITS_DEFAULT;
             aems_error ue;
             if (strcmp(v, "default") && aems_units_parse(v, &us, &ue) != AEMS_OK) {
                 fprintf(stderr, "aems run: --units: %s (or default)\n", ue.message);
                 return AEMS_EXIT_INPUT;
             }
-            snprintf(ex->units, sizeof ex->units, "%s", v);
+            ex->units = us;
             break;
         }
         case OPT_LAYOUT:

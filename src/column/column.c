@@ -18,50 +18,6 @@ static const char *mname(const aems_member_input *m)
     return (m->name[0] && memchr(m->name, '\0', sizeof m->name)) ? m->name : "(unnamed)";
 }
 
-const char *aems_section_model_name(int model)
-{
-    switch (model) {
-    case AEMS_COLUMN_EXACT: return "exact";
-    case AEMS_COLUMN_THIN: return "thin";
-    default: return "?";
-    }
-}
-
-int aems_section_model_parse(const char *s, aems_section_model *out)
-{
-    if (s && !strcmp(s, "exact")) {
-        *out = AEMS_COLUMN_EXACT;
-        return AEMS_OK;
-    }
-    if (s && !strcmp(s, "thin")) {
-        *out = AEMS_COLUMN_THIN;
-        return AEMS_OK;
-    }
-    return AEMS_EINVAL;
-}
-
-const char *aems_axis_name(int axis)
-{
-    switch (axis) {
-    case AEMS_COLUMN_WEAK: return "weak";
-    case AEMS_COLUMN_STRONG: return "strong";
-    default: return "?";
-    }
-}
-
-int aems_axis_parse(const char *s, aems_axis *out)
-{
-    if (s && !strcmp(s, "weak")) {
-        *out = AEMS_COLUMN_WEAK;
-        return AEMS_OK;
-    }
-    if (s && !strcmp(s, "strong")) {
-        *out = AEMS_COLUMN_STRONG;
-        return AEMS_OK;
-    }
-    return AEMS_EINVAL;
-}
-
 /* A* and I of the spec's two section models. The two principal second moments are computed
  * and the axis picks the smaller (weak) or the larger (strong), so `weak` stays the
  * conservative choice whichever of b and h is larger; with h ≥ b these are the spec's
@@ -70,7 +26,7 @@ void aems_section_properties(aems_section_model model, aems_axis axis, double b,
                              double t, double *area_m2, double *inertia_m4)
 {
     double a, i_h, i_b; /* i_h: bending that stretches h (about the axis parallel to b) */
-    if (model == AEMS_COLUMN_THIN) {
+    if (model == AEMS_SECTION_THIN) {
         a = 2.0 * t * (b + h);
         i_h = t * h * h * (h / 6.0 + b / 2.0);
         i_b = t * b * b * (b / 6.0 + h / 2.0);
@@ -83,7 +39,7 @@ void aems_section_properties(aems_section_model model, aems_axis axis, double b,
     if (area_m2)
         *area_m2 = a;
     if (inertia_m4)
-        *inertia_m4 = axis == AEMS_COLUMN_STRONG ? fmax(i_h, i_b) : fmin(i_h, i_b);
+        *inertia_m4 = axis == AEMS_AXIS_STRONG ? fmax(i_h, i_b) : fmin(i_h, i_b);
 }
 
 /* Eq. 22: the slenderness at which the parabola of eq. 16 meets Euler's eq. 21 (Pcr/A = Sy/2). */
@@ -125,10 +81,10 @@ static int pos_finite(double v)
 static int check_member_law(const aems_member_input *m, aems_section_model model,
                             const aems_material *mat, aems_error *err)
 {
-    if (model != AEMS_COLUMN_EXACT && model != AEMS_COLUMN_THIN)
+    if (model != AEMS_SECTION_EXACT && model != AEMS_SECTION_THIN)
         return aems_error_set(err, AEMS_EINVAL, "member %s: section model %d is not thin|exact",
                               mname(m), (int)model);
-    if (m->axis != AEMS_COLUMN_WEAK && m->axis != AEMS_COLUMN_STRONG)
+    if (m->axis != AEMS_AXIS_WEAK && m->axis != AEMS_AXIS_STRONG)
         return aems_error_set(err, AEMS_EINVAL, "member %s: axis %d is not weak|strong",
                               mname(m), (int)m->axis);
     const struct { const char *name; double v; } f[] = {
@@ -273,7 +229,7 @@ static const char *exact_step(const aems_member_input *m, const aems_material *m
                               double pcr_N, double t, double t_lim, double *t_out)
 {
     double area, inertia;
-    aems_section_properties(AEMS_COLUMN_EXACT, m->axis, m->b_m, m->h_m, t, &area, &inertia);
+    aems_section_properties(AEMS_SECTION_EXACT, m->axis, m->b_m, m->h_m, t, &area, &inertia);
     if (!area_for_load(m, mat, pcr_N, sqrt(inertia / area), &area))
         return "1 − a Sy/E ≤ 0 in eq. 18";
     double half = 0.5 * (m->b_m + m->h_m); /* −α of eq. 20 */
@@ -304,15 +260,15 @@ int aems_column_inverse(const aems_member_input *m, aems_section_model model,
     double area, inertia;
 
     /* Thin model: ε is independent of t (A* and I both ∝ t), so eq. 18 is explicit. */
-    aems_section_properties(AEMS_COLUMN_THIN, m->axis, b, h, 1.0, &area, &inertia);
+    aems_section_properties(AEMS_SECTION_THIN, m->axis, b, h, 1.0, &area, &inertia);
     double radius = sqrt(inertia / area);
     if (!area_for_load(m, mat, pcr_N, radius, &area)) {
-        if (model == AEMS_COLUMN_THIN)
+        if (model == AEMS_SECTION_THIN)
             return cannot_carry(m, model, mat, pcr_N, "1 − a Sy/E ≤ 0 in eq. 18", err);
         area = 0.0; /* exact: ε(t) differs, start from a thin wall instead */
     }
     double t = area / (2.0 * (b + h));
-    if (model == AEMS_COLUMN_THIN) {
+    if (model == AEMS_SECTION_THIN) {
         if (t >= t_lim)
             return cannot_carry(m, model, mat, pcr_N, "t ≥ min(b, h)/2", err);
         *t_m = t;

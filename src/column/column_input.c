@@ -12,7 +12,7 @@ int aems_column_find_member(const aems_column_input *in, const char *name)
 {
     size_t n = in->n_members < AEMS_COLUMN_MAX_MEMBERS ? in->n_members : AEMS_COLUMN_MAX_MEMBERS;
     for (size_t i = 0; i < n; i++)
-        if (!strncmp(in->members[i].name, name, AEMS_MEMBER_NAME_MAX))
+        if (!strncmp(in->members[i].name, name, AEMS_NAME_MAX))
             return (int)i;
     return -1;
 }
@@ -60,7 +60,7 @@ static int check_member(const aems_column_input *in, size_t i, aems_error *err)
     if (!memchr(m->name, '\0', sizeof m->name) || !m->name[0])
         return aems_error_set(err, AEMS_EINVAL,
                               "member %zu: name is empty or longer than %d characters", i + 1,
-                              AEMS_MEMBER_NAME_MAX - 1);
+                              AEMS_NAME_MAX - 1);
     for (size_t k = 0; k < i; k++)
         if (!strcmp(in->members[k].name, m->name))
             return aems_error_set(err, AEMS_EINVAL, "member %s: the name is used twice "
@@ -81,7 +81,7 @@ static int check_member(const aems_column_input *in, size_t i, aems_error *err)
         return aems_error_set(err, AEMS_EINVAL,
                               "member %s: eta = %g: need 1 <= eta <= Su/Sy = %g", m->name,
                               m->eta, eta_max);
-    if (m->axis != AEMS_COLUMN_WEAK && m->axis != AEMS_COLUMN_STRONG)
+    if (m->axis != AEMS_AXIS_WEAK && m->axis != AEMS_AXIS_STRONG)
         return aems_error_set(err, AEMS_EINVAL, "member %s: axis %d is not weak|strong",
                               m->name, (int)m->axis);
     if (bad_number(m->share, 0))
@@ -148,7 +148,7 @@ int aems_column_input_check(const aems_column_input *in, aems_error *err)
     int rc;
     if ((rc = check_material(&in->material, err)))
         return rc;
-    if (in->section != AEMS_COLUMN_EXACT && in->section != AEMS_COLUMN_THIN)
+    if (in->section != AEMS_SECTION_EXACT && in->section != AEMS_SECTION_THIN)
         return aems_error_set(err, AEMS_EINVAL, "section model %d is not thin|exact",
                               (int)in->section);
     if ((rc = aems_gauge_check(&in->gauge, err)))

@@ -28,7 +28,7 @@ static int add_pair(cJSON *o, const char *key, const double v[2])
 
 static const char *gauge_kind_name(int k)
 {
-    return k == AEMS_COLUMN_GAUGE_STEP ? "step" : k == AEMS_COLUMN_GAUGE_LIST ? "list" : "none";
+    return k == AEMS_GAUGE_STEP ? "step" : k == AEMS_GAUGE_LIST ? "list" : "none";
 }
 
 static cJSON *member_json(const aems_member_result *m)
@@ -93,11 +93,11 @@ cJSON *aems_column_to_json(const aems_column_input *in, const aems_column_result
              add_num(m, "e_Pa", mat->e_Pa) && add_num(m, "nu", mat->nu) &&
              add_num(m, "density_kg_per_m3", mat->density_kg_per_m3) && g &&
              cJSON_AddStringToObject(g, "kind", gauge_kind_name(in->gauge.kind)) &&
-             cJSON_AddStringToObject(g, "round", in->gauge.round == AEMS_COLUMN_GAUGE_UP
+             cJSON_AddStringToObject(g, "round", in->gauge.round == AEMS_ROUND_UP
                                                      ? "up" : "nearest");
-    if (ok && in->gauge.kind == AEMS_COLUMN_GAUGE_STEP)
+    if (ok && in->gauge.kind == AEMS_GAUGE_STEP)
         ok = add_num(g, "step_m", in->gauge.step_m);
-    if (ok && in->gauge.kind == AEMS_COLUMN_GAUGE_LIST) {
+    if (ok && in->gauge.kind == AEMS_GAUGE_LIST) {
         cJSON *l = cJSON_AddArrayToObject(g, "list_m");
         ok = l != NULL;
         for (size_t i = 0; ok && i < in->gauge.n_list && i < AEMS_GAUGE_LIST_MAX; i++) {
@@ -149,12 +149,12 @@ int aems_column_print_table(FILE *out, const aems_column_input *in, const aems_c
                  "F̄p,1 = %.3f kN (region 1), F̄p,2 = %.3f kN (region 2)\n",
             aems_section_model_name(r->section), mat->sy_Pa / 1e6, mat->e_Pa / 1e9,
             r->fp_N[0] / 1e3, r->fp_N[1] / 1e3);
-    if (in->gauge.kind == AEMS_COLUMN_GAUGE_STEP)
+    if (in->gauge.kind == AEMS_GAUGE_STEP)
         fprintf(out, "gauge: step %.4g mm, %s\n", in->gauge.step_m * 1e3,
-                in->gauge.round == AEMS_COLUMN_GAUGE_UP ? "rounded up" : "nearest");
-    else if (in->gauge.kind == AEMS_COLUMN_GAUGE_LIST)
+                in->gauge.round == AEMS_ROUND_UP ? "rounded up" : "nearest");
+    else if (in->gauge.kind == AEMS_GAUGE_LIST)
         fprintf(out, "gauge: list of %zu thicknesses, %s\n", in->gauge.n_list,
-                in->gauge.round == AEMS_COLUMN_GAUGE_UP ? "rounded up" : "nearest");
+                in->gauge.round == AEMS_ROUND_UP ? "rounded up" : "nearest");
     else
         fprintf(out, "gauge: none (t gauge = t exact)\n");
     fprintf(out, "\n%-8s %3s %3s %6s %6s %6s %6s %6s %9s %9s %7s %6s %7s %-12s %8s %8s %6s\n",
@@ -177,7 +177,7 @@ int aems_column_print_table(FILE *out, const aems_column_input *in, const aems_c
     fprintf(out, "(Pcr gg: P̄cr with the gauge; Fp: share of the region's F̄p carried by the "
                  "n members with the gauge)\n\n");
     const aems_matching_result *mt = &r->matching;
-    if (in->gauge.kind == AEMS_COLUMN_GAUGE_NONE) {
+    if (in->gauge.kind == AEMS_GAUGE_NONE) {
         matching_line(out, "matching (eq. 24):", &mt->snapped, mt);
     } else {
         matching_line(out, "matching (eq. 24), gauged walls:", &mt->snapped, mt);

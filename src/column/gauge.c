@@ -10,20 +10,20 @@
 
 int aems_gauge_check(const aems_gauge_rule *g, aems_error *err)
 {
-    if (g->round != AEMS_COLUMN_GAUGE_NEAREST && g->round != AEMS_COLUMN_GAUGE_UP)
+    if (g->round != AEMS_ROUND_NEAREST && g->round != AEMS_ROUND_UP)
         return aems_error_set(err, AEMS_EINVAL, "gauge: rounding %d is not nearest|up",
                               (int)g->round);
     switch (g->kind) {
-    case AEMS_COLUMN_GAUGE_NONE:
+    case AEMS_GAUGE_NONE:
         return AEMS_OK;
-    case AEMS_COLUMN_GAUGE_STEP:
+    case AEMS_GAUGE_STEP:
         if (!isfinite(g->step_m) || !(g->step_m > 0.0))
             return aems_error_set(err, AEMS_EINVAL,
                                   "gauge: step = %g m: must be a finite thickness > 0 "
                                   "(e.g. 5e-5 for 0.05 mm)",
                                   g->step_m);
         return AEMS_OK;
-    case AEMS_COLUMN_GAUGE_LIST:
+    case AEMS_GAUGE_LIST:
         if (g->n_list == 0 || g->n_list > AEMS_GAUGE_LIST_MAX)
             return aems_error_set(err, AEMS_EINVAL,
                                   "gauge: the list holds %zu thicknesses: need 1 to %d",
@@ -45,7 +45,7 @@ int aems_gauge_check(const aems_gauge_rule *g, aems_error *err)
 static double snap_step(const aems_gauge_rule *g, double t)
 {
     double x = t / g->step_m;
-    double k = g->round == AEMS_COLUMN_GAUGE_UP ? ceil(x * (1.0 - GAUGE_SLACK)) : floor(x + 0.5);
+    double k = g->round == AEMS_ROUND_UP ? ceil(x * (1.0 - GAUGE_SLACK)) : floor(x + 0.5);
     if (k < 1.0)
         k = 1.0;
     return k * g->step_m;
@@ -58,7 +58,7 @@ static double snap_list(const aems_gauge_rule *g, double t, int *clamped)
     for (size_t i = 0; i < g->n_list; i++) {
         double v = g->list_m[i];
         thickest = fmax(thickest, v);
-        if (g->round == AEMS_COLUMN_GAUGE_UP) {
+        if (g->round == AEMS_ROUND_UP) {
             if (v >= t * (1.0 - GAUGE_SLACK) && (isnan(best) || v < best))
                 best = v;
         } else if (isnan(best) || fabs(v - t) < fabs(best - t) ||
@@ -78,8 +78,8 @@ double aems_gauge_snap(const aems_gauge_rule *g, double t_m, int *clamped)
     if (clamped)
         *clamped = 0;
     switch (g->kind) {
-    case AEMS_COLUMN_GAUGE_STEP: return snap_step(g, t_m);
-    case AEMS_COLUMN_GAUGE_LIST: return snap_list(g, t_m, clamped);
+    case AEMS_GAUGE_STEP: return snap_step(g, t_m);
+    case AEMS_GAUGE_LIST: return snap_list(g, t_m, clamped);
     default: return t_m;
     }
 }

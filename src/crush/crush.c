@@ -274,7 +274,7 @@ int aems_crush_bending_screen(const aems_member_input *m, const aems_material *m
     out->plate_buckling_Pa = 4.0 * pi2 * e / (12.0 * (1.0 - mat->nu * mat->nu)) * tw * tw;
     out->fold_stress_Pa = out->plate_buckling_Pa < sy ? sqrt(out->plate_buckling_Pa * sy) : sy;
     double area, inertia;
-    aems_section_properties(AEMS_COLUMN_EXACT, AEMS_COLUMN_WEAK, m->b_m, m->h_m, t_m, &area,
+    aems_section_properties(AEMS_SECTION_EXACT, AEMS_AXIS_WEAK, m->b_m, m->h_m, t_m, &area,
                             &inertia);
     double radius = sqrt(inertia / area);
     double lam = m->l_m / radius;

@@ -42,7 +42,7 @@ void aems_design_init(aems_design *d)
     snprintf(d->export_.layout, sizeof d->export_.layout, "%s", "front-half");
     d->export_.formats = AEMS_FORMAT_ALL;
     d->export_.element_size_m = 0.01;
-    snprintf(d->export_.units, sizeof d->export_.units, "%s", "default");
+    d->export_.units = AEMS_UNITS_DEFAULT;
     d->export_.wall_gap_m = 1e-3;
     d->output.history_dt_s = 1e-4;
     d->lms_options.output_dt_s = d->output.history_dt_s;
@@ -114,16 +114,6 @@ void aems_design_default(aems_design *d)
     add_member(d, "k1ppp", 1, 1.2e-3);
     add_member(d, "k2p", 2, 1.0e-3);
     add_member(d, "k2pp", 2, 1.0e-3);
-}
-
-const char *aems_design_section_name(int section)
-{
-    return section == AEMS_SECTION_THIN ? "thin" : "exact";
-}
-
-const char *aems_design_axis_name(int axis)
-{
-    return axis == AEMS_AXIS_STRONG ? "strong" : "weak";
 }
 
 /* Cross-field rules of a whole design, reported through `report` (one call per problem, with

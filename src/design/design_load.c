@@ -20,6 +20,7 @@
 #include <libxml/xmlschemas.h>
 
 #include "aems/layout.h"
+#include "aems/filter.h"
 #include "aems/mesh.h"
 #include "design_internal.h"
 #include "design_units.h"
@@ -45,8 +46,8 @@ typedef struct loader {
     int members_dropped;    /* a <member> could not be read: region counts are incomplete */
 } loader;
 
-#define HISTORY_MAX_SAMPLES 1e7 /* the LMS stage's limit of one history (LMS_MAX_SAMPLES) */
-#define A1_DT_S 1e-4            /* the pipeline records a1 at 10 kHz for the CFC filter */
+#define HISTORY_MAX_SAMPLES AEMS_LMS_MAX_SAMPLES /* the LMS stage's limit of one history */
+#define A1_DT_S AEMS_DECEL_DT_S /* the pipeline records a1 at 10 kHz for the CFC filter */
 #define SWEEP_MAX_POINTS 1e7    /* a sweep of more points would run for hours (1e6 ~ 60 s) */
 #define ELEMENT_SIZE_MIN_M 1e-4 /* the FE stage's smallest shell size (0.1 mm) */
 
@@ -711,7 +712,8 @@ static void read_energy_sweep(loader *L, xmlNodePtr root, aems_design *d)
 
 static int parse_axis_name(const char *s)
 {
-    return strcmp(s, "strong") == 0 ? AEMS_AXIS_STRONG : AEMS_AXIS_WEAK;
+    aems_axis a;
+    return aems_axis_parse(s, &a) == AEMS_OK ? (int)a : AEMS_AXIS_WEAK; /* the schema's enum */
 }
 
 static void read_member(loader *L, xmlNodePtr n, aems_design *d, int *share_given)
@@ -792,9 +794,10 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
         diag_el(L, cols, "element 'columns': element 'material' is missing");
     }
     char t[32] = "";
+    aems_section_model sm;
     get_name(L, cols, "section", t, sizeof t);
     if (t[0])
-        c->section = strcmp(t, "thin") == 0 ? AEMS_SECTION_THIN : AEMS_SECTION_EXACT;
+        c->section = aems_section_model_parse(t, &sm) == AEMS_OK ? (int)sm : AEMS_SECTION_EXACT;
     t[0] = '\0';
     get_name(L, cols, "axis", t, sizeof t);
     if (t[0])
@@ -805,8 +808,10 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
     xmlNodePtr g = child(cols, "gauge");
     if (g) {
         char r[16];
+        aems_gauge_round gr;
         if (attr_of(L, g, "rounding", r, sizeof r))
-            c->gauge.rounding = strcmp(r, "up") == 0 ? AEMS_ROUND_UP : AEMS_ROUND_NEAREST;
+            c->gauge.rounding = aems_gauge_round_parse(r, &gr) == AEMS_OK ? (int)gr
+                                                                         : AEMS_ROUND_NEAREST;
         xmlNodePtr list = child(g, "list");
         if (get_qty(L, g, "step", AEMS_DIM_LENGTH, R_POS, &c->gauge.step_m) == 1) {
             c->gauge.mode = AEMS_GAUGE_STEP;
@@ -872,7 +877,6 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
         return;
     aems_design_export *e = &d->export_;
     get_name(L, ex, "layout", e->layout, sizeof e->layout);
-    get_name(L, ex, "units", e->units, sizeof e->units);
     aems_error le;
     aems_layout layout;
     xmlNodePtr ln = child(ex, "layout");
@@ -898,9 +902,11 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
         diag_el(L, ln, "element 'layout': no built-in layout '%s' (front-half, "
              "front-half-mirrored, single-column) and not a layout file (a path with '/' or "
              "ending in .xml)", e->layout);
-    aems_unit_system us;
+    char units[AEMS_NAME_MAX] = "";
+    get_name(L, ex, "units", units, sizeof units);
     xmlNodePtr un = child(ex, "units");
-    if (un && !is_bad(L, un) && strcmp(e->units, "default") != 0 && aems_units_parse(e->units, &us, &le) != AEMS_OK)
+    if (un && !is_bad(L, un) && strcmp(units, "default") != 0 &&
+        aems_units_parse(units, &e->units, &le) != AEMS_OK)
         diag_el(L, un, "element 'units': %s (or default)", le.message);
     xmlNodePtr f = child(ex, "formats");
     if (f && !is_bad(L, f)) {

@@ -282,7 +282,7 @@ static int blk_sections(FILE *f, void *user, aems_error *err)
 {
     abq *a = user;
     fe_out_init(a->o, f);
-    char line[160];
+    char line[2 * AEMS_NAME_MAX + 64];
     for (size_t i = 0; i < aems_mesh_part_count(a->m); i++) {
         const aems_mesh_part *p = aems_mesh_part_get(a->m, i);
         snprintf(line, sizeof line, "*SHELL SECTION, ELSET=%s, MATERIAL=STEEL\n", p->label);

@@ -315,7 +315,7 @@ static int blk_sets(FILE *f, void *user, aems_error *err)
         const aems_mesh_part *p = aems_mesh_part_get(d->m, i);
         if (p->kind != AEMS_PART_MEMBER)
             continue;
-        char what[160];
+        char what[2 * AEMS_NAME_MAX + 64];
         snprintf(what, sizeof what, "%s: the part of its cross section %d", p->label, p->id);
         set_header(d, "*SET_PART_LIST", d->set_section0 + p->id, what);
         list_add(d, &l, p->id);

@@ -631,7 +631,7 @@ static int fail(run_ctx *rc, double t, const char *what, int flag, aems_error *e
 
 /* Most samples a history or an a1 array may hold (about 1.5 GB of history): an interval of
  * 1e-15 s over 0.2 s would otherwise mean 2e14 samples, a run that never ends. */
-#define LMS_MAX_SAMPLES 1e7
+#define LMS_MAX_SAMPLES AEMS_LMS_MAX_SAMPLES
 
 static int check_options(const aems_lms_options *o, const aems_lms_case *c, aems_error *err)
 {

@@ -71,12 +71,10 @@ void aems_pipeline_column_input(const aems_design *d, const aems_lms_tuning *t,
     in->material.e_Pa = c->material.e_Pa;
     in->material.nu = c->material.nu;
     in->material.density_kg_per_m3 = c->material.density_kg_per_m3;
-    in->section = c->section == AEMS_SECTION_THIN ? AEMS_COLUMN_THIN : AEMS_COLUMN_EXACT;
-    in->gauge.kind = c->gauge.mode == AEMS_GAUGE_STEP   ? AEMS_COLUMN_GAUGE_STEP
-                     : c->gauge.mode == AEMS_GAUGE_LIST ? AEMS_COLUMN_GAUGE_LIST
-                                                        : AEMS_COLUMN_GAUGE_NONE;
-    in->gauge.round = c->gauge.rounding == AEMS_ROUND_UP ? AEMS_COLUMN_GAUGE_UP
-                                                         : AEMS_COLUMN_GAUGE_NEAREST;
+    /* one vocabulary (section.h): the design's values are the column design's */
+    in->section = (aems_section_model)c->section;
+    in->gauge.kind = (aems_gauge_kind)c->gauge.mode;
+    in->gauge.round = (aems_gauge_round)c->gauge.rounding;
     in->gauge.step_m = c->gauge.step_m;
     in->gauge.n_list =
         c->gauge.n_list < AEMS_GAUGE_LIST_MAX ? c->gauge.n_list : AEMS_GAUGE_LIST_MAX;
@@ -96,7 +94,7 @@ void aems_pipeline_column_input(const aems_design *d, const aems_lms_tuning *t,
         o->l_m = m->l_m;
         o->c_end = c->end_condition_c;
         o->eta = c->eta;
-        o->axis = m->axis == AEMS_AXIS_STRONG ? AEMS_COLUMN_STRONG : AEMS_COLUMN_WEAK;
+        o->axis = (aems_axis)m->axis;
         o->share = m->share;
         o->count = m->count;
         o->t_given_m = m->t_m;
@@ -185,9 +183,10 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     in->element_size_m = d->export_.element_size_m;
     in->gap_m = d->export_.wall_gap_m;
     in->t_end_s = d->lms.t_end_s;
-    in->units = AEMS_UNITS_DEFAULT;
-    if (strcmp(d->export_.units, "default") != 0)
-        return aems_units_parse(d->export_.units, &in->units, err);
+    in->units = d->export_.units; /* parsed at load time */
+    if (!aems_units_name(in->units)) /* a design built by hand */
+        return aems_error_set(err, AEMS_EINVAL, "export units = %d is not a unit system",
+                              (int)in->units);
     return AEMS_OK;
 }
 

@@ -32,8 +32,8 @@ void aems_column_input_validation(aems_column_input *in)
     aems_pipeline_column_input(builtin(), NULL, in);
     in->fp_N[0] = in->fp_N[1] = NAN;
     memset(&in->gauge, 0, sizeof in->gauge); /* no gauge snapping */
-    in->gauge.kind = AEMS_COLUMN_GAUGE_NONE;
-    in->gauge.round = AEMS_COLUMN_GAUGE_NEAREST;
+    in->gauge.kind = AEMS_GAUGE_NONE;
+    in->gauge.round = AEMS_ROUND_NEAREST;
     /* region 1 split as Table 5's walls 1.5 : 1.2 mm are, region 2 evenly */
     static const double share[4] = {5.0 / 9.0, 4.0 / 9.0, 0.5, 0.5};
     for (size_t i = 0; i < in->n_members && i < 4; i++) {

@@ -86,16 +86,14 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
     add_num(m, "e_Pa", c->material.e_Pa);
     add_num(m, "nu", c->material.nu);
     add_num(m, "density_kg_per_m3", c->material.density_kg_per_m3);
-    cJSON_AddStringToObject(co, "section", aems_design_section_name(c->section));
-    cJSON_AddStringToObject(co, "axis", aems_design_axis_name(c->axis));
+    cJSON_AddStringToObject(co, "section", aems_section_model_name(c->section));
+    cJSON_AddStringToObject(co, "axis", aems_axis_name(c->axis));
     add_num(co, "end_condition_c", c->end_condition_c);
     add_num(co, "eta", c->eta);
     add_num(co, "matching_tolerance", c->matching_tolerance);
     cJSON *g = cJSON_AddObjectToObject(co, "gauge");
-    cJSON_AddStringToObject(g, "mode", c->gauge.mode == AEMS_GAUGE_STEP   ? "step"
-                                       : c->gauge.mode == AEMS_GAUGE_LIST ? "list"
-                                                                          : "none");
-    cJSON_AddStringToObject(g, "rounding", c->gauge.rounding == AEMS_ROUND_UP ? "up" : "nearest");
+    cJSON_AddStringToObject(g, "mode", aems_gauge_kind_name(c->gauge.mode));
+    cJSON_AddStringToObject(g, "rounding", aems_gauge_round_name(c->gauge.rounding));
     if (c->gauge.mode == AEMS_GAUGE_STEP)
         add_num(g, "step_m", c->gauge.step_m);
     if (c->gauge.mode == AEMS_GAUGE_LIST) {
@@ -114,7 +112,7 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
         add_num(o, "h_m", mb->h_m);
         add_num(o, "l_m", mb->l_m);
         add_num(o, "share", mb->share);
-        cJSON_AddStringToObject(o, "axis", aems_design_axis_name(mb->axis));
+        cJSON_AddStringToObject(o, "axis", aems_axis_name(mb->axis));
         add_num(o, "t_given_m", mb->t_m > 0 ? mb->t_m : NAN);
         cJSON_AddItemToArray(ms, o);
     }
@@ -132,7 +130,7 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
         if (x->formats & (1u << i))
             cJSON_AddItemToArray(f, cJSON_CreateString(fn[i]));
     add_num(ex, "element_size_m", x->element_size_m);
-    cJSON_AddStringToObject(ex, "units", x->units);
+    cJSON_AddStringToObject(ex, "units", aems_units_name(x->units));
     add_num(ex, "wall_gap_m", x->wall_gap_m);
     return in;
 }

@@ -87,7 +87,7 @@ int aems_pipeline_pulse_files(const aems_pipeline_result *r, char **k, size_t *k
     int rc = aems_pipeline_pulse(g, r->lms.n_a1, r->lms.a1_dt_s, r->design.lms.v0_m_per_s, 0.0,
                                  1e-4, &olc, &p, err);
     free(g);
-    const char *u = r->design.export_.units;
+    const char *u = aems_units_name(r->design.export_.units);
     aems_pulse_write_options o = {AEMS_PULSE_VELOCITY,
                                   !strcmp(u, "si") || !strcmp(u, "mm-s-tonne") ? u : "mm-ms-kg",
                                   1, 9001, r->design.title};

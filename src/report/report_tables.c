@@ -71,7 +71,7 @@ static void stages(const aems_pipeline_result *r, rpt_table *t)
 static void gauge_row(rpt_table *t, const aems_design_gauge *g)
 {
     char b[RPT_CELL];
-    const char *round = g->rounding == AEMS_ROUND_UP ? "up" : "nearest";
+    const char *round = aems_gauge_round_name(g->rounding);
     if (g->mode == AEMS_GAUGE_STEP) {
         snprintf(b, sizeof b, "step %.6g, rounding %s", g->step_m * 1e3, round);
     } else if (g->mode == AEMS_GAUGE_LIST) {
@@ -117,8 +117,8 @@ static void inputs(const aems_pipeline_result *r, rpt_table *t)
     qty(t, "elastic modulus E", "%.6g", d->columns.material.e_Pa / 1e9, "GPa");
     qty(t, "Poisson ratio ν", "%.6g", d->columns.material.nu, "—");
     qty(t, "density", "%.6g", d->columns.material.density_kg_per_m3, "kg/m³");
-    row(t, 0, "section model", aems_design_section_name(d->columns.section), "—");
-    row(t, 0, "bending axis", aems_design_axis_name(d->columns.axis), "—");
+    row(t, 0, "section model", aems_section_model_name(d->columns.section), "—");
+    row(t, 0, "bending axis", aems_axis_name(d->columns.axis), "—");
     qty(t, "end-condition factor C", "%.6g", d->columns.end_condition_c, "—");
     qty(t, "strain-hardening factor η", "%.6g", d->columns.eta, "—");
     qty(t, "matching tolerance", "%.6g", 100.0 * d->columns.matching_tolerance, "%");
@@ -126,7 +126,7 @@ static void inputs(const aems_pipeline_result *r, rpt_table *t)
     row(t, 0, "layout", d->export_.layout, "—");
     qty(t, "element size", "%.6g", d->export_.element_size_m * 1e3, "mm");
     qty(t, "wall gap", "%.6g", d->export_.wall_gap_m * 1e3, "mm");
-    row(t, 0, "deck units", d->export_.units, "—");
+    row(t, 0, "deck units", aems_units_name(d->export_.units), "—");
 }
 
 static void sweep(const aems_pipeline_result *r, rpt_table *t)
