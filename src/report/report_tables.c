@@ -163,6 +163,30 @@ static void sweep(const aems_pipeline_result *r, rpt_table *t)
     char reason[RPT_CELL];
     snprintf(reason, sizeof reason, "%.*s", RPT_CELL - 1, s->reason);
     row(t, 0, "reason", reason, "—");
+    /* every rule with its threshold and how many points fail it (each rule on its own) */
+    for (int k = 1; k <= AEMS_SWEEP_N_RULES; k++) {
+        char d[160], n[48];
+        aems_sweep_rule_describe(&r->sweep_rules, k, d, sizeof d);
+        snprintf(n, sizeof n, "fails %zu of %zu", s->rule_fail_count[k - 1], s->n_points);
+        row(t, 0, d, n, "points");
+    }
+    /* the crash-mode change of each (γ, ρ, V0) row, as many as the table holds */
+    for (size_t i = 0; i < s->n_mode_change; i++) {
+        const aems_sweep_mode_change *m = &s->mode_change[i];
+        char lab[96], v[48];
+        if (t->n_rows + 1 >= RPT_MAX_ROWS) {
+            snprintf(v, sizeof v, "%zu more rows", s->n_mode_change - i);
+            row(t, 0, "mode change (see sweep.csv)", v, "—");
+            break;
+        }
+        snprintf(lab, sizeof lab, "mode change, γ %.6g, ρ %.6g, V0 %.6g m/s", m->gamma, m->rho,
+                 m->v0_m_per_s);
+        if (isfinite(m->r_first_cm2))
+            snprintf(v, sizeof v, "first CM2 at r = %.6g", m->r_first_cm2);
+        else
+            snprintf(v, sizeof v, "no CM2 on the grid");
+        row(t, 0, lab, v, "—");
+    }
 }
 
 static void tuning(const aems_pipeline_result *r, rpt_table *t)
