@@ -344,10 +344,6 @@ int aems_doe_generate(const aems_doe_plan *p, const char *dir,
         return aems_error_set(err, AEMS_EINVAL, "%s: error: the study folder must be an "
                               "absolute path without quotes, $, `, \\, %% or control "
                               "characters (it is written into submit.sbatch)", dir);
-    xmlDocPtr study = doe_read_doc(p->design_path, err);
-    if (!study)
-        return err ? err->code : AEMS_EPARSE;
-    char sub[4200];
     /* a study is generated into a new (or empty) folder only: regenerating over one that
      * ran replaced its point folders' files and left points of the old plan beside the new
      * manifest, its results lost */
@@ -356,6 +352,10 @@ int aems_doe_generate(const aems_doe_plan *p, const char *dir,
                               "%s: error: the folder exists and is not empty (a study there "
                               "would be overwritten and its results lost): give a new folder, "
                               "or remove this one first", dir);
+    xmlDocPtr study = doe_read_doc(p->design_path, err);
+    if (!study)
+        return err ? err->code : AEMS_EPARSE;
+    char sub[4200];
     int rc = make_dir(dir, err);
     snprintf(sub, sizeof sub, "%s/points", dir);
     if (rc == AEMS_OK)
