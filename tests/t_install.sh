@@ -23,6 +23,7 @@ sed "s|^prefix=.*|prefix=$inst|" "$inst/lib/pkgconfig/aems.pc" > "$tmp/aems.pc"
 cat > "$tmp/prog.c" <<'C'
 #include <stdio.h>
 #include <aems/lms.h>
+#include <aems/pipeline.h> /* aems_lms_case_validation: the built-in case */
 int main(void)
 {
     aems_lms_case c;
