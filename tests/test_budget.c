@@ -47,6 +47,7 @@ static void test_run_estimate(void **state)
     assert_close(e.history_samples, n, 1e-12);
     assert_close(e.a1_samples, n, 1e-12);
     assert_close(e.memory_bytes, 24.0 * MIB + n * 440.0, 1e-12);
+    assert_close(e.history_bytes, n * 400.0, 1e-12); /* the held history's share */
     assert_close(e.cpu_s, 150e-6 + n * 5.1e-6, 1e-12);
     assert_close(e.wall_s, e.cpu_s, 1e-12);
     aems_budget b;
@@ -60,6 +61,7 @@ static void test_run_estimate(void **state)
     aems_budget_estimate_init(&e);
     aems_budget_add_run(&e, &c, &o, 0, 1);
     assert_close(e.memory_bytes, 24.0 * MIB + n * 40.0, 1e-12);
+    assert_true(e.history_bytes == 0.0);
     assert_int_equal(aems_budget_check(&e, &b, &err), AEMS_OK);
     /* no limit */
     aems_budget_estimate_init(&e);

@@ -34,6 +34,7 @@ typedef struct aems_budget_estimate {
     double wall_s;            /* cpu_s over the threads that run at once (<= the cores) */
     double points;            /* LMS runs (sweep points plus the one single run) */
     double history_samples;   /* samples of the single run's history (held or streamed) */
+    double history_bytes;     /* the part of memory_bytes that is the held history */
     double a1_samples;        /* samples of the 10 kHz deceleration record of one run */
     int threads;              /* threads the sweep runs on (1 without a sweep) */
     int history_streamed;     /* 1: the history goes to a file as it is made, not held */

@@ -201,12 +201,10 @@ int cli_one_positional(const cli_command *cmd, const cli_args *a, const char *wh
 
 int cli_parse_double(const char *opt, const char *val, double *out)
 {
-    char *end;
     if (!val) {
         fprintf(stderr, "%s: %s: missing value\n", who(), opt);
         return -1;
     }
-    (void)end;
     const char *stop;
     double v;
     if (aems_decimal_parse(val, &v, &stop) != 0 || *stop != '\0') {

@@ -190,6 +190,17 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     return AEMS_OK;
 }
 
+/* The options of stage 3's single run: the design's, its history interval, the history
+ * kept and a1 sampled at 10 kHz for the CFC filter. Also what the estimate counts. */
+static aems_lms_options single_run_options(const aems_design *d)
+{
+    aems_lms_options o = d->lms_options;
+    o.output_dt_s = d->output.history_dt_s;
+    o.record_history = 1;
+    o.a1_dt_s = AEMS_DECEL_DT_S;
+    return o;
+}
+
 int aems_pipeline_estimate(const aems_design *d, aems_budget_estimate *e, aems_error *err)
 {
     aems_budget_estimate_init(e);
@@ -205,10 +216,7 @@ int aems_pipeline_estimate(const aems_design *d, aems_budget_estimate *e, aems_e
         aems_budget_add_sweep(e, &cfg);
         aems_sweep_config_free(&cfg);
     }
-    aems_lms_options o = d->lms_options; /* as stage 3 below runs it */
-    o.output_dt_s = d->output.history_dt_s;
-    o.record_history = 1;
-    o.a1_dt_s = 1e-4;
+    aems_lms_options o = single_run_options(d);
     aems_budget_add_run(e, &d->lms, &o, crush, 0);
     return AEMS_OK;
 }
@@ -220,7 +228,7 @@ int aems_pipeline_budget_check_design(const aems_design *d, const aems_budget_es
     if (rc == AEMS_OK || !err)
         return rc;
     const char *at = "t-end";
-    if (!e->history_streamed && e->history_samples * 400.0 > 0.5 * e->memory_bytes &&
+    if (e->history_bytes > 0.5 * e->memory_bytes &&
         aems_design_line_of(d, "history-interval") > 0)
         at = "history-interval";
     else if (d->swept)
@@ -327,7 +335,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
     /* the CFC class is used on the 10 kHz record by the sweep and the single run: refuse a
      * class the record cannot carry at the <cfc> line, before any run */
     aems_cfc_coeffs cfc;
-    rc = aems_cfc_coeffs_compute(d->sweep.criteria.cfc_hz, 1e-4, &cfc, err);
+    rc = aems_cfc_coeffs_compute(d->sweep.criteria.cfc_hz, AEMS_DECEL_DT_S, &cfc, err);
     if (rc != AEMS_OK) {
         aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "cfc", NULL);
         aems_pipeline_locate(d, err);
@@ -405,10 +413,7 @@ int aems_pipeline_compute(const aems_design *d, aems_pipeline_result *r, aems_er
                   r->tuning.spring[0].fp_N, r->tuning.spring[1].fp_N);
 
     /* 3. simulate (eqs. 1–14): the history at the design's output interval */
-    aems_lms_options o = run->lms_options;
-    o.output_dt_s = run->output.history_dt_s;
-    o.record_history = 1;
-    o.a1_dt_s = AEMS_DECEL_DT_S; /* uniform a1 at 10 kHz for the CFC filter */
+    aems_lms_options o = single_run_options(run);
     aems_error serr;
     rc = aems_lms_simulate(&run->lms, &o, &r->lms, &serr);
     if (rc != AEMS_OK) {

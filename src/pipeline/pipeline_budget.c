@@ -67,7 +67,9 @@ void aems_budget_add_run(aems_budget_estimate *e, const aems_lms_case *c,
     e->history_samples = fmax(e->history_samples, hist);
     e->a1_samples = fmax(e->a1_samples, a1);
     e->history_streamed = streamed && hist > 0.0;
-    e->memory_bytes += a1 * RUN_A1_SAMPLE_BYTES + (streamed ? 0.0 : hist * HISTORY_SAMPLE_BYTES);
+    double held = streamed ? 0.0 : hist * HISTORY_SAMPLE_BYTES;
+    e->history_bytes += held;
+    e->memory_bytes += a1 * RUN_A1_SAMPLE_BYTES + held;
     e->cpu_s += cpu;
     e->wall_s += cpu;
 }
