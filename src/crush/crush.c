@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "aems/crush.h"
+#include "ceilings.h"
 
 static const char *const mode_names[] = {"auto", "symmetric", "mixed", "extensional"};
 static const char *const flow_names[] = {"ultimate", "mean", "yield"};
@@ -151,16 +152,16 @@ int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
         int need_positive;
         double max;
         const char *unit;
-    } f[] = {{"b", m->b_m, 1, 100.0, "m"},
-             {"h", m->h_m, 1, 100.0, "m"},
-             {"t", m->t_m, 1, 100.0, "m"},
-             {"su", m->su_Pa, 1, 1e12, "Pa"},
+    } f[] = {{"b", m->b_m, 1, AEMS_CEILING_LENGTH_M, "m"},
+             {"h", m->h_m, 1, AEMS_CEILING_LENGTH_M, "m"},
+             {"t", m->t_m, 1, AEMS_CEILING_LENGTH_M, "m"},
+             {"su", m->su_Pa, 1, AEMS_CEILING_STRESS_PA, "Pa"},
              {"rate D", m->rate_d_per_s, 1, 1e12, "1/s"},
              {"rate q", m->rate_q, 1, 1e3, ""},
-             {"l", m->l_m, 0, 100.0, "m"},
-             {"sy", m->sy_Pa, 0, 1e12, "Pa"},
+             {"l", m->l_m, 0, AEMS_CEILING_LENGTH_M, "m"},
+             {"sy", m->sy_Pa, 0, AEMS_CEILING_STRESS_PA, "Pa"},
              {"e", m->e_Pa, 0, 1e13, "Pa"},
-             {"v", v_m_per_s, 0, 1000.0, "m/s"}};
+             {"v", v_m_per_s, 0, AEMS_CEILING_SPEED_M_PER_S, "m/s"}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         if (f[i].need_positive ? !positive(f[i].v) : !non_negative(f[i].v))
             return aems_error_set(err, AEMS_EINVAL, "%s: %g must be a finite number %s 0",

@@ -3,6 +3,7 @@
  * of a file is collected (not only the first), each with its line, naming the element and
  * attribute. Untrusted input: XML_PARSE_NONET only, a DOCTYPE stops the parser before its
  * internal subset is read, and files above AEMS_DESIGN_FILE_MAX are refused unread. */
+#include "ceilings.h"
 #include "file_read.h"
 #include "aems/design.h"
 
@@ -383,13 +384,21 @@ static int in_range(double v, range_kind r)
 static double dim_ceiling(aems_dim dim, const char **why)
 {
     switch (dim) {
-    case AEMS_DIM_LENGTH: *why = "100 m (a front structure is about a metre long)"; return 100.0;
-    case AEMS_DIM_MASS: *why = "1e6 kg (a heavy truck is 4e4 kg)"; return 1e6;
-    case AEMS_DIM_SPEED: *why = "1000 m/s (crash tests run at about 15 m/s)"; return 1000.0;
-    case AEMS_DIM_TIME: *why = "1000 s (a crash lasts about 0.1 s)"; return 1000.0;
-    case AEMS_DIM_STRESS: *why = "1e12 Pa (steels yield below 2e9 Pa)"; return 1e12;
-    case AEMS_DIM_DENSITY: *why = "1e5 kg/m^3 (steel is 7850 kg/m^3)"; return 1e5;
-    case AEMS_DIM_ACCEL: *why = "1e7 m/s^2 (about 1e6 g)"; return 1e7;
+    case AEMS_DIM_LENGTH:
+        *why = "100 m (a front structure is about a metre long)";
+        return AEMS_CEILING_LENGTH_M;
+    case AEMS_DIM_MASS: *why = "1e6 kg (a heavy truck is 4e4 kg)"; return AEMS_CEILING_MASS_KG;
+    case AEMS_DIM_SPEED:
+        *why = "1000 m/s (crash tests run at about 15 m/s)";
+        return AEMS_CEILING_SPEED_M_PER_S;
+    case AEMS_DIM_TIME: *why = "1000 s (a crash lasts about 0.1 s)"; return AEMS_CEILING_TIME_S;
+    case AEMS_DIM_STRESS:
+        *why = "1e12 Pa (steels yield below 2e9 Pa)";
+        return AEMS_CEILING_STRESS_PA;
+    case AEMS_DIM_DENSITY:
+        *why = "1e5 kg/m^3 (steel is 7850 kg/m^3)";
+        return AEMS_CEILING_DENSITY_KG_PER_M3;
+    case AEMS_DIM_ACCEL: *why = "1e7 m/s^2 (about 1e6 g)"; return AEMS_CEILING_ACCEL_M_PER_S2;
     default: *why = ""; return INFINITY;
     }
 }
