@@ -4,7 +4,8 @@
  * 256 threads, 10^7 sweep points) can combine into runs that need gigabytes of memory or
  * days of CPU. Before a run starts, aems estimates its peak memory and its wall time from
  * the sizes alone (samples, points, threads) with per-item costs measured on the reference
- * machine (bench/bench_budget prints them), and refuses a run past the budget with the
+ * machine (docs/reliability.md "Budget": the figures and the commands that measure them),
+ * and refuses a run past the budget with the
  * estimate, what drives it and the option that raises the limit. The estimate is an order
  * of magnitude, not a promise: it is meant to stop a run that would take 6 days, not to
  * police one that takes 61 s instead of 50 s. */

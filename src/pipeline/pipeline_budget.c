@@ -1,7 +1,7 @@
 /* pipeline_budget.c — the resource budget of a run (include/aems/budget.h, issue 12 F13):
  * peak memory and wall time estimated from the sizes alone, checked before anything runs.
- * The per-item costs were measured on the 2-core reference machine (bench/bench_budget
- * prints the measured figures next to these estimates; docs/reliability.md "Budget"). */
+ * The per-item costs were measured on the 2-core reference machine with /usr/bin/time and
+ * bench_sweep (docs/reliability.md "Budget" gives the figures and the commands). */
 #include "aems/budget.h"
 
 #include <math.h>
