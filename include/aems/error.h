@@ -6,6 +6,7 @@
 #ifndef AEMS_ERROR_H
 #define AEMS_ERROR_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -67,6 +68,11 @@ void aems_error_clear(aems_error *err);
  * "...")`. */
 int aems_error_set(aems_error *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* aems_error_set with a va_list: the one place a message is formatted (aems_error_set,
+ * aems_error_at and the loaders' own located-error helpers all come here). */
+int aems_error_vset(aems_error *err, int code, const char *fmt, va_list ap)
+    __attribute__((format(printf, 3, 0)));
 
 /* aems_error_set, then point err at FILE:LINE (line 0: the file as a whole). */
 int aems_error_at(aems_error *err, int code, const char *file, long line, const char *fmt, ...)

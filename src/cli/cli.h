@@ -91,6 +91,11 @@ int cli_begin_design(const cli_command *cmd, int argc, char **argv, cli_args *a,
 int cli_one_positional(const cli_command *cmd, const cli_args *a, const char *what,
                        const char **out);
 
+/* Exactly one positional argument (DIR): cli_one_positional, and when it is missing
+ * "aems CMD: missing WHAT" and the usage on stderr; -1 after a message. */
+int cli_required_positional(const cli_command *cmd, const cli_args *a, const char *what,
+                            const char **out);
+
 /* Parse a finite double for option `opt`; on failure print "aems: OPT: 'VAL' is not a
  * finite number" to stderr and return -1. */
 int cli_parse_double(const char *opt, const char *val, double *out);
@@ -157,5 +162,10 @@ struct aems_column_input;
 struct aems_lms_case;
 int cli_crush_tune(const char *who, const struct aems_design *d, const struct aems_lms_case *c,
                    const struct aems_column_input *in, struct aems_crush_tuned *out);
+
+/* aems_pipeline_compute of design d into res (initialised here) with err cleared first: the
+ * whole pipeline for the commands that print from its result (run, pulse). */
+struct aems_pipeline_result;
+int cli_compute(const struct aems_design *d, struct aems_pipeline_result *res, aems_error *err);
 
 #endif

@@ -199,6 +199,18 @@ int cli_one_positional(const cli_command *cmd, const cli_args *a, const char *wh
     return 0;
 }
 
+int cli_required_positional(const cli_command *cmd, const cli_args *a, const char *what,
+                            const char **out)
+{
+    if (cli_one_positional(cmd, a, what, out) != 0)
+        return -1;
+    if (*out)
+        return 0;
+    fprintf(stderr, "aems %s: missing %s\n", cmd->name, what);
+    cli_usage(cmd, stderr);
+    return -1;
+}
+
 int cli_parse_double(const char *opt, const char *val, double *out)
 {
     if (!val) {
@@ -375,4 +387,11 @@ int cli_crush_tune(const char *who, const aems_design *d, const aems_lms_case *c
         return -1;
     }
     return 0;
+}
+
+int cli_compute(const aems_design *d, aems_pipeline_result *res, aems_error *err)
+{
+    aems_pipeline_result_init(res);
+    aems_error_clear(err);
+    return aems_pipeline_compute(d, res, err);
 }

@@ -115,48 +115,29 @@ static aems_member_input *member_named(aems_column_input *in, const char *opt, c
     return NULL;
 }
 
-static int set_thickness(const char *opt, const char *name, const char *val, void *ctx)
-{
-    aems_member_input *m = member_named(ctx, opt, name);
-    double t;
-    if (!m || cli_parse_double(opt, val, &t))
-        return -1;
-    if (!(t > 0.0)) {
-        fprintf(stderr, "aems design: %s: member %s: t = %g m must be > 0\n", opt, name, t);
-        return -1;
-    }
-    m->t_given_m = t;
-    return 0;
-}
-
-static int set_share(const char *opt, const char *name, const char *val, void *ctx)
-{
-    aems_member_input *m = member_named(ctx, opt, name);
-    double s;
-    if (!m || cli_parse_double(opt, val, &s))
-        return -1;
-    if (!(s > 0.0)) {
-        fprintf(stderr, "aems design: %s: member %s: share %g must be > 0\n", opt, name, s);
-        return -1;
-    }
-    m->share = s;
-    return 0;
-}
-
-/* --width/--height/--length NAME=M: which field of the member the value goes to. */
-typedef struct dim_ctx {
+/* --thickness/--shares/--width/--height/--length NAME=VALUE: which field of the member the
+ * value goes to (the walls and the shares must be > 0). */
+typedef enum member_field { F_WIDTH, F_HEIGHT, F_LENGTH, F_THICKNESS, F_SHARE } member_field;
+typedef struct field_ctx {
     aems_column_input *in;
-    int field; /* 0 b, 1 h, 2 l */
-} dim_ctx;
+    member_field field;
+} field_ctx;
 
-static int set_dimension(const char *opt, const char *name, const char *val, void *ctx)
+static int set_member_value(const char *opt, const char *name, const char *val, void *ctx)
 {
-    dim_ctx *d = ctx;
-    aems_member_input *m = member_named(d->in, opt, name);
+    const field_ctx *f = ctx;
+    aems_member_input *m = member_named(f->in, opt, name);
     double x;
     if (!m || cli_parse_double(opt, val, &x))
         return -1;
-    *(d->field == 0 ? &m->b_m : d->field == 1 ? &m->h_m : &m->l_m) = x;
+    int wall = f->field == F_THICKNESS;
+    if ((wall || f->field == F_SHARE) && !(x > 0.0)) {
+        fprintf(stderr, "aems design: %s: member %s: %s%g%s must be > 0\n", opt, name,
+                wall ? "t = " : "share ", x, wall ? " m" : "");
+        return -1;
+    }
+    double *dst[] = {&m->b_m, &m->h_m, &m->l_m, &m->t_given_m, &m->share};
+    *dst[f->field] = x;
     return 0;
 }
 
@@ -252,19 +233,24 @@ static int apply_option(int key, const char *a, const char *v, aems_lms_case *c,
             in->members[k].axis = axis;
         return 0;
     }
-    case OPT_THICKNESS: return for_each_pair(a, v, set_thickness, in);
-    case OPT_SHARES:
+    case OPT_THICKNESS: {
+        field_ctx f = {in, F_THICKNESS};
+        return for_each_pair(a, v, set_member_value, &f);
+    }
+    case OPT_SHARES: {
         if (!strcmp(v, "equal")) {
             for (size_t k = 0; k < in->n_members; k++)
                 in->members[k].share = 0.0;
             return 0;
         }
-        return for_each_pair(a, v, set_share, in);
+        field_ctx f = {in, F_SHARE};
+        return for_each_pair(a, v, set_member_value, &f);
+    }
     case OPT_WIDTH:
     case OPT_HEIGHT:
     case OPT_LENGTH: {
-        dim_ctx d = {in, key == OPT_WIDTH ? 0 : key == OPT_HEIGHT ? 1 : 2};
-        return for_each_pair(a, v, set_dimension, &d);
+        field_ctx f = {in, key == OPT_WIDTH ? F_WIDTH : key == OPT_HEIGHT ? F_HEIGHT : F_LENGTH};
+        return for_each_pair(a, v, set_member_value, &f);
     }
     case OPT_COUNT: return for_each_pair(a, v, set_count, in);
     case OPT_GAUGE_STEP:

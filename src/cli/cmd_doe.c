@@ -113,6 +113,24 @@ static int task_option(int key, const char *val, aems_doe_task_options *to)
     return 1;
 }
 
+/* doe_begin for `aems doe run` and `aems doe task`: then the solver options (task_option)
+ * and their one count option `key` (run's --jobs, task's --threads, named `what` in a
+ * message) in [1, hi] into *count. Returns -1 to go on, or doe_begin's exit status. */
+static int task_begin(size_t c, int argc, char **argv, int n_pos, cli_args *a,
+                      aems_doe_task_options *to, int key, const char *what, long hi, long *count)
+{
+    int early = doe_begin(c, argc, argv, n_pos, a);
+    if (early >= 0)
+        return early;
+    for (int i = 0; i < a->n_opts; i++) {
+        if (task_option(a->opt[i].key, a->opt[i].value, to))
+            continue;
+        if (a->opt[i].key == key && cli_parse_long(what, a->opt[i].value, 1, hi, count) != 0)
+            return AEMS_EXIT_INPUT;
+    }
+    return -1;
+}
+
 /* An absolute form of path (the job array runs from elsewhere). */
 static int absolute(const char *path, char *out, size_t size)
 {
@@ -149,7 +167,7 @@ static int cmd_generate(int argc, char **argv)
         if (a.opt[i].key == OPT_OUT) {
             outdir = a.opt[i].value;
         } else if (a.opt[i].key == OPT_PAR) {
-            if (cli_parse_long("aems doe: --max-parallel", a.opt[i].value, 1, 100000, &par) != 0)
+            if (cli_parse_long("--max-parallel", a.opt[i].value, 1, 100000, &par) != 0)
                 return AEMS_EXIT_INPUT;
         } else if (a.opt[i].key == OPT_QUIET) {
             go.quiet = 1;
@@ -197,16 +215,9 @@ static int cmd_run(int argc, char **argv)
     aems_doe_task_options to = {0};
     long jobs = 1;
     cli_args a;
-    int early = doe_begin(DOE_RUN, argc, argv, 1, &a);
+    int early = task_begin(DOE_RUN, argc, argv, 1, &a, &to, OPT_JOBS, "--jobs", 256, &jobs);
     if (early >= 0)
         return early;
-    for (int i = 0; i < a.n_opts; i++) {
-        if (task_option(a.opt[i].key, a.opt[i].value, &to))
-            continue;
-        if (a.opt[i].key == OPT_JOBS &&
-            cli_parse_long("aems doe run: --jobs", a.opt[i].value, 1, 256, &jobs) != 0)
-            return AEMS_EXIT_INPUT;
-    }
     aems_error err;
     aems_error_clear(&err);
     int rc = aems_doe_run_local(a.pos[0], NULL, 0, (int)jobs, &to, &err);
@@ -221,17 +232,11 @@ static int cmd_task(int argc, char **argv)
     aems_doe_task_options to = {0};
     long threads = 1, id;
     cli_args a;
-    int early = doe_begin(DOE_TASK, argc, argv, 2, &a);
+    int early = task_begin(DOE_TASK, argc, argv, 2, &a, &to, OPT_THREADS, "--threads", 1024,
+                           &threads);
     if (early >= 0)
         return early;
-    for (int i = 0; i < a.n_opts; i++) {
-        if (task_option(a.opt[i].key, a.opt[i].value, &to))
-            continue;
-        if (a.opt[i].key == OPT_THREADS &&
-            cli_parse_long("aems doe task: --threads", a.opt[i].value, 1, 1024, &threads) != 0)
-            return AEMS_EXIT_INPUT;
-    }
-    if (cli_parse_long("aems doe task: ID", a.pos[1], 0, AEMS_DOE_MAX_POINTS, &id) != 0) {
+    if (cli_parse_long("ID", a.pos[1], 0, AEMS_DOE_MAX_POINTS, &id) != 0) {
         cli_usage(&doe_commands[DOE_TASK], stderr);
         return AEMS_EXIT_INPUT;
     }

@@ -91,13 +91,8 @@ int aems_cli_fe(int argc, char **argv)
         default: break;
         }
     }
-    if (cli_one_positional(&command, &a, "DIR", &dir) != 0)
+    if (cli_required_positional(&command, &a, "DIR", &dir) != 0)
         return AEMS_EXIT_INPUT;
-    if (!dir) {
-        fprintf(stderr, "aems fe: missing DIR\n");
-        cli_usage(&command, stderr);
-        return AEMS_EXIT_INPUT;
-    }
     aems_error err;
     aems_error_clear(&err);
     if (run) {

@@ -135,10 +135,8 @@ int aems_cli_pulse(int argc, char **argv)
     if (cli_load_design(file, &design) != 0)
         return AEMS_EXIT_INPUT;
     static aems_pipeline_result res;
-    aems_pipeline_result_init(&res);
     aems_error err;
-    aems_error_clear(&err);
-    int rc = aems_pipeline_compute(&design, &res, &err);
+    int rc = cli_compute(&design, &res, &err);
     if (rc != AEMS_OK || res.lms.n_a1 < 2) {
         fprintf(stderr, "aems pulse: %s\n", rc != AEMS_OK ? err.message : "the LMS run has no pulse");
         aems_pipeline_result_free(&res);

@@ -134,10 +134,8 @@ int aems_cli_run(int argc, char **argv)
         return AEMS_EXIT_INPUT;
     }
     static aems_pipeline_result res;
-    aems_pipeline_result_init(&res);
     aems_error err;
-    aems_error_clear(&err);
-    int rc = aems_pipeline_compute(&design, &res, &err);
+    int rc = cli_compute(&design, &res, &err);
     if (rc == AEMS_EDESIGN) {
         /* the design cannot be realised: name the member's line; nothing is written */
         if (!err.file[0])

@@ -174,13 +174,8 @@ int aems_cli_verify(int argc, char **argv)
             }
         }
     }
-    if (cli_one_positional(&command, &a, "DIR", &dir) != 0)
+    if (cli_required_positional(&command, &a, "DIR", &dir) != 0)
         return AEMS_EXIT_INPUT;
-    if (!dir) {
-        fprintf(stderr, "aems verify: missing DIR\n");
-        cli_usage(&command, stderr);
-        return AEMS_EXIT_INPUT;
-    }
     if (!quiet)
         opt.progress = progress;
     aems_verify_report r;

@@ -89,22 +89,24 @@ static int apply_factor(xmlNodePtr root, const aems_doe_factor *f, double v, aem
             xmlFree(unit);
         }
         return AEMS_OK;
-    case AEMS_DOE_R:
-        set_value(ensure_child(ensure_child(root, "energy"), "r"), v, NULL);
-        return AEMS_OK;
-    case AEMS_DOE_GAMMA:
-        set_value(ensure_child(ensure_child(root, "energy"), "gamma"), v, NULL);
-        return AEMS_OK;
-    case AEMS_DOE_V0:
-        set_value(ensure_child(ensure_child(root, "vehicle"), "v0"), v, f->unit);
-        return AEMS_OK;
-    case AEMS_DOE_RHO:
-        set_value(ensure_child(ensure_child(root, "vehicle"), "rho"), v, NULL);
-        return AEMS_OK;
-    case AEMS_DOE_ELEMENT_SIZE:
-        set_value(ensure_child(ensure_child(root, "export"), "element-size"), v, f->unit);
-        return AEMS_OK;
+    default: break;
     }
+    /* the one-number quantities: <parent><child> (in the factor's unit when it has one) */
+    static const struct {
+        int quantity;
+        const char *parent, *child;
+        int unit;
+    } at[] = {
+        {AEMS_DOE_R, "energy", "r", 0}, {AEMS_DOE_GAMMA, "energy", "gamma", 0},
+        {AEMS_DOE_V0, "vehicle", "v0", 1}, {AEMS_DOE_RHO, "vehicle", "rho", 0},
+        {AEMS_DOE_ELEMENT_SIZE, "export", "element-size", 1},
+    };
+    for (size_t k = 0; k < sizeof at / sizeof at[0]; k++)
+        if ((int)f->quantity == at[k].quantity) {
+            set_value(ensure_child(ensure_child(root, at[k].parent), at[k].child), v,
+                      at[k].unit ? f->unit : NULL);
+            return AEMS_OK;
+        }
     return aems_error_set(err, AEMS_EINVAL, "unknown DOE quantity %d", f->quantity);
 }
 

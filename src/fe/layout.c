@@ -6,7 +6,9 @@
 #include "aems/layout.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,23 +18,43 @@
 
 #include "embedded.h"
 
+/* A parse error located at element e of file (the loader's one way to report one). */
+__attribute__((format(printf, 4, 5)))
+static int parse_error(aems_error *err, const char *file, xmlNode *e, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    aems_error_vset(err, AEMS_EPARSE, fmt, ap);
+    va_end(ap);
+    long line = xmlGetLineNo(e);
+    aems_error_locate(err, file, line > INT_MAX ? INT_MAX : (int)line);
+    return AEMS_EPARSE;
+}
+
+/* Attribute `name` of e (xmlFree it), or NULL with *rc: an error when it is required. */
+static xmlChar *get_attr(const char *file, xmlNode *e, const char *name, int required, int *rc,
+                         aems_error *err)
+{
+    xmlChar *v = xmlGetProp(e, (const xmlChar *)name);
+    *rc = !v && required ? parse_error(err, file, e, "<%s> needs the attribute %s",
+                                       (const char *)e->name, name)
+                         : AEMS_OK;
+    return v;
+}
+
 /* Attribute `name` of element `e` as a finite double; `*present` tells whether it exists. */
 static int attr_double(const char *file, xmlNode *e, const char *name, int required, double *out,
                        aems_error *err)
 {
-    xmlChar *v = xmlGetProp(e, (const xmlChar *)name);
-    if (!v) {
-        if (required)
-            return aems_error_at(err, AEMS_EPARSE, file,
-                                  (long)xmlGetLineNo(e), "<%s> needs the attribute %s", (const char *)e->name, name);
-        return AEMS_OK;
-    }
+    int rc;
+    xmlChar *v = get_attr(file, e, name, required, &rc, err);
+    if (!v)
+        return rc;
     const char *end;
     double d = 0.0;
     int bad = aems_decimal_parse((const char *)v, &d, &end) != 0 || *end != '\0';
     if (bad) {
-        aems_error_at(err, AEMS_EPARSE,
-                       file, (long)xmlGetLineNo(e), "<%s %s=\"%s\">: not a finite number (metres)", (const char *)e->name, name, (const char *)v);
+        parse_error(err, file, e, "<%s %s=\"%s\">: not a finite number (metres)", (const char *)e->name, name, (const char *)v);
         xmlFree(v);
         return AEMS_EPARSE;
     }
@@ -45,17 +67,13 @@ static int attr_double(const char *file, xmlNode *e, const char *name, int requi
 static int attr_string(const char *file, xmlNode *e, const char *name, int required, char *buf,
                        size_t size, aems_error *err)
 {
-    xmlChar *v = xmlGetProp(e, (const xmlChar *)name);
-    if (!v) {
-        if (required)
-            return aems_error_at(err, AEMS_EPARSE, file,
-                                  (long)xmlGetLineNo(e), "<%s> needs the attribute %s", (const char *)e->name, name);
-        return AEMS_OK;
-    }
+    int rc;
+    xmlChar *v = get_attr(file, e, name, required, &rc, err);
+    if (!v)
+        return rc;
     size_t n = strlen((const char *)v);
     if (n == 0 || n >= size) {
-        aems_error_at(err, AEMS_EPARSE, file,
-                       (long)xmlGetLineNo(e), "<%s %s>: length %zu, must be 1..%zu", (const char *)e->name, name, n, size - 1);
+        parse_error(err, file, e, "<%s %s>: length %zu, must be 1..%zu", (const char *)e->name, name, n, size - 1);
         xmlFree(v);
         return AEMS_EPARSE;
     }
@@ -74,8 +92,7 @@ static int attr_name(const char *file, xmlNode *e, char *buf, size_t size, aems_
         unsigned char c = (unsigned char)buf[i];
         int letter = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
         if (!letter && (i == 0 || !((c >= '0' && c <= '9') || c == '_' || c == '-')))
-            rc = aems_error_at(err, AEMS_EPARSE, file, (long)xmlGetLineNo(e),
-                               "<%s name>: character %zu is not allowed in a name (a letter, "
+            rc = parse_error(err, file, e, "<%s name>: character %zu is not allowed in a name (a letter, "
                                "then letters, digits, '_' or '-')", (const char *)e->name, i + 1);
     }
     return rc;
@@ -89,8 +106,7 @@ static int attrs_known(const char *file, xmlNode *e, const char *const *allowed,
         for (const char *const *k = allowed; *k; k++)
             ok |= !strcmp((const char *)a->name, *k);
         if (!ok)
-            return aems_error_at(err, AEMS_EPARSE, file,
-                                  (long)xmlGetLineNo(e), "<%s>: unknown attribute %s", (const char *)e->name,
+            return parse_error(err, file, e, "<%s>: unknown attribute %s", (const char *)e->name,
                                   (const char *)a->name);
     }
     return AEMS_OK;
@@ -107,8 +123,7 @@ static int attr_bool(const char *file, xmlNode *e, const char *name, int *out, a
     else if (!strcmp(buf, "false") || !strcmp(buf, "0"))
         *out = 0;
     else
-        return aems_error_at(err, AEMS_EPARSE,
-                              file, (long)xmlGetLineNo(e), "<%s %s=\"%s\">: use true or false", (const char *)e->name, name, buf);
+        return parse_error(err, file, e, "<%s %s=\"%s\">: use true or false", (const char *)e->name, name, buf);
     return AEMS_OK;
 }
 
@@ -132,11 +147,9 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
         if (c->type != XML_ELEMENT_NODE)
             continue;
         if (!is(c, "member"))
-            return aems_error_at(err, AEMS_EPARSE,
-                                  file, (long)xmlGetLineNo(c), "<tube> holds only <member>, not <%s>", (const char *)c->name);
+            return parse_error(err, file, c, "<tube> holds only <member>, not <%s>", (const char *)c->name);
         if (t->n_segments == AEMS_LAYOUT_MAX_SEGMENTS)
-            return aems_error_at(err, AEMS_EPARSE,
-                                  file, (long)xmlGetLineNo(c), "tube %s: more than %d members", t->name, AEMS_LAYOUT_MAX_SEGMENTS);
+            return parse_error(err, file, c, "tube %s: more than %d members", t->name, AEMS_LAYOUT_MAX_SEGMENTS);
         aems_layout_segment *s = &t->segment[t->n_segments];
         double region = 0;
         if ((rc = attrs_known(file, c, ma, err)) ||
@@ -144,17 +157,14 @@ static int read_tube(const char *file, xmlNode *e, aems_layout_tube *t, aems_err
             (rc = attr_double(file, c, "region", 1, &region, err)))
             return rc;
         if (region != 1 && region != 2)
-            return aems_error_at(err, AEMS_EPARSE,
-                                  file, (long)xmlGetLineNo(c), "member %s: region %g must be 1 or 2", s->member, region);
+            return parse_error(err, file, c, "member %s: region %g must be 1 or 2", s->member, region);
         s->region = (int)region;
         t->n_segments++;
     }
     if (t->mirror && t->y_m == 0)
-        return aems_error_at(err, AEMS_EPARSE,
-                              file, (long)xmlGetLineNo(e), "tube %s: a mirrored tube needs y != 0", t->name);
+        return parse_error(err, file, e, "tube %s: a mirrored tube needs y != 0", t->name);
     if (t->n_segments == 0)
-        return aems_error_at(err, AEMS_EPARSE, file,
-                              (long)xmlGetLineNo(e), "tube %s holds no <member>", t->name);
+        return parse_error(err, file, e, "tube %s holds no <member>", t->name);
     return AEMS_OK;
 }
 
@@ -191,14 +201,12 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
             continue;
         if (is(c, "tube")) {
             if (l->n_tubes == AEMS_LAYOUT_MAX_TUBES)
-                return aems_error_at(err, AEMS_EPARSE, file,
-                                      (long)xmlGetLineNo(c), "more than %d tubes", AEMS_LAYOUT_MAX_TUBES);
+                return parse_error(err, file, c, "more than %d tubes", AEMS_LAYOUT_MAX_TUBES);
             if ((rc = read_tube(file, c, &l->tube[l->n_tubes++], err)))
                 return rc;
             for (size_t u = 0; u + 1 < l->n_tubes; u++)
                 if (!strcmp(l->tube[u].name, l->tube[l->n_tubes - 1].name))
-                    return aems_error_at(err, AEMS_EPARSE,
-                                          file, (long)xmlGetLineNo(c), "tube name %s given twice", l->tube[u].name);
+                    return parse_error(err, file, c, "tube name %s given twice", l->tube[u].name);
         } else if (is(c, "bumper")) {
             static const char *const ba[] = {"thickness", "margin", NULL};
             l->has_bumper = 1;
@@ -207,8 +215,7 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
                 (rc = attr_double(file, c, "margin", 0, &l->bumper_margin_m, err)))
                 return rc;
             if (!(l->bumper_thickness_m > 0) || !(l->bumper_margin_m >= 0))
-                return aems_error_at(err, AEMS_EPARSE, file, (long)xmlGetLineNo(c),
-                                      "<bumper>: thickness %g m must be > 0, margin "
+                return parse_error(err, file, c, "<bumper>: thickness %g m must be > 0, margin "
                                       "%g m >= 0",
                                       l->bumper_thickness_m, l->bumper_margin_m);
         } else if (is(c, "engine")) {
@@ -218,14 +225,11 @@ static int read_doc(const char *file, xmlDoc *doc, aems_layout *l, aems_error *e
             if ((rc = read_point(file, c, l->body_cg_m, err)))
                 return rc;
         } else {
-            return aems_error_at(err, AEMS_EPARSE,
-                                  file, (long)xmlGetLineNo(c),
-                                  "unknown element <%s> (tube, bumper, engine, body)", (const char *)c->name);
+            return parse_error(err, file, c, "unknown element <%s> (tube, bumper, engine, body)", (const char *)c->name);
         }
     }
     if (l->n_tubes == 0)
-        return aems_error_at(err, AEMS_EPARSE,
-                              file, (long)xmlGetLineNo(root), "<aems-layout> holds no <tube>");
+        return parse_error(err, file, root, "<aems-layout> holds no <tube>");
     /* what the elements above cannot show: named after the file */
     aems_error e2;
     if ((rc = aems_layout_check(l, &e2)) != AEMS_OK)

@@ -152,29 +152,35 @@ static void format_drivers(const aems_budget_estimate *e, char *out, size_t size
                  e->history_streamed ? " (streamed to the file)" : " (held for the report)");
 }
 
+/* The refusal when `need` exceeds a set limit (limit 0: none): both amounts shown by fmt, what
+ * drives the estimate, what to change (advice) and the option that raises the limit. */
+static int over_budget(double need, double limit, void (*fmt)(double, char *, size_t),
+                       const char *verb, const char *unit, const char *drivers,
+                       const char *advice, const char *option, aems_error *err)
+{
+    if (!(limit > 0.0 && need > limit))
+        return AEMS_OK;
+    char n[32], l[32];
+    fmt(need, n, sizeof n);
+    fmt(limit, l, sizeof l);
+    return aems_error_set(err, AEMS_EINVAL,
+                          "this run would %s about %s%s (%s), more than the budget of %s: %s, "
+                          "or raise the budget with %s (docs/reliability.md, Budget)",
+                          verb, n, unit, drivers, l, advice, option);
+}
+
 int aems_budget_check(const aems_budget_estimate *e, const aems_budget *b, aems_error *err)
 {
-    char need[32], limit[32], drivers[256];
+    char drivers[256];
     format_drivers(e, drivers, sizeof drivers);
-    if (b->memory_bytes > 0.0 && e->memory_bytes > b->memory_bytes) {
-        format_bytes(e->memory_bytes, need, sizeof need);
-        format_bytes(b->memory_bytes, limit, sizeof limit);
-        return aems_error_set(err, AEMS_EINVAL,
-                              "this run would need about %s of memory (%s), more than the "
-                              "budget of %s: use a larger history interval, a shorter t-end "
-                              "or fewer threads, or raise the budget with --max-memory "
-                              "(docs/reliability.md, Budget)", need, drivers, limit);
-    }
-    if (b->wall_s > 0.0 && e->wall_s > b->wall_s) {
-        format_time(e->wall_s, need, sizeof need);
-        format_time(b->wall_s, limit, sizeof limit);
-        return aems_error_set(err, AEMS_EINVAL,
-                              "this run would take about %s (%s), more than the budget of %s: "
-                              "use coarser sweep steps or a shorter t-end (a crash lasts about "
-                              "0.1 s), or raise the budget with --max-time "
-                              "(docs/reliability.md, Budget)", need, drivers, limit);
-    }
-    return AEMS_OK;
+    int rc = over_budget(e->memory_bytes, b->memory_bytes, format_bytes, "need", " of memory",
+                         drivers, "use a larger history interval, a shorter t-end or fewer threads",
+                         "--max-memory", err);
+    if (rc == AEMS_OK)
+        rc = over_budget(e->wall_s, b->wall_s, format_time, "take", "", drivers,
+                         "use coarser sweep steps or a shorter t-end (a crash lasts about 0.1 s)",
+                         "--max-time", err);
+    return rc;
 }
 
 /* A finite number > 0 followed by one of the suffixes (case-insensitive) with its factor;

@@ -28,15 +28,12 @@ void aems_error_clear(aems_error *err)
     clear_where(err);
 }
 
-int aems_error_set(aems_error *err, int code, const char *fmt, ...)
+int aems_error_vset(aems_error *err, int code, const char *fmt, va_list ap)
 {
     if (err) {
         /* the arguments may point into *err (re-wrapping its own message): format first */
         char msg[AEMS_ERROR_MSG_MAX];
-        va_list ap;
-        va_start(ap, fmt);
         vsnprintf(msg, sizeof msg, fmt, ap);
-        va_end(ap);
         err->code = code;
         memcpy(err->message, msg, sizeof msg);
         clear_where(err);
@@ -44,17 +41,22 @@ int aems_error_set(aems_error *err, int code, const char *fmt, ...)
     return code;
 }
 
+int aems_error_set(aems_error *err, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    aems_error_vset(err, code, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
 int aems_error_at(aems_error *err, int code, const char *file, long line, const char *fmt, ...)
 {
-    if (err) {
-        char msg[AEMS_ERROR_MSG_MAX];
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(msg, sizeof msg, fmt, ap);
-        va_end(ap);
-        aems_error_set(err, code, "%s", msg);
-        aems_error_locate(err, file, line > INT_MAX ? INT_MAX : (int)line);
-    }
+    va_list ap;
+    va_start(ap, fmt);
+    aems_error_vset(err, code, fmt, ap);
+    va_end(ap);
+    aems_error_locate(err, file, line > INT_MAX ? INT_MAX : (int)line);
     return code;
 }
 

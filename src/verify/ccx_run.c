@@ -55,6 +55,25 @@ static int parse_number(const char **p, const char *end, double *out)
     return 1;
 }
 
+/* A cursor over the lines of a text, counting them (1-based once a line is read). */
+typedef struct lines {
+    const char *p, *end;
+    long lineno;
+} lines;
+
+/* The next line of c as [*s, *eol) without its newline; 0 at the end of the text. */
+static int next_line(lines *c, const char **s, const char **eol)
+{
+    if (c->p >= c->end)
+        return 0;
+    const char *nl = memchr(c->p, '\n', (size_t)(c->end - c->p));
+    *s = c->p;
+    *eol = nl ? nl : c->end;
+    c->p = nl ? nl + 1 : c->end;
+    c->lineno++;
+    return 1;
+}
+
 /* Parse the .dat text: every "total <what> for set <NAME> and time <T>" header followed, after
  * blank lines, by one line of values. `what` keeps the words before any "(" ("force",
  * "volume", "mass", "mass moment of inertia", ...). */
@@ -63,15 +82,9 @@ int aems_ccx_dat_parse(const char *text, size_t len, aems_ccx_dat *out, aems_err
     out->totals = NULL;
     out->n = 0;
     size_t cap = 0;
-    const char *p = text, *end = text + len;
-    long lineno = 0;
-    while (p < end) {
-        const char *eol = memchr(p, '\n', (size_t)(end - p));
-        if (!eol)
-            eol = end;
-        lineno++;
-        size_t n = (size_t)(eol - p);
-        const char *s = p;
+    lines c = {text, text + len, 0};
+    const char *s, *eol;
+    while (next_line(&c, &s, &eol)) {
         while (s < eol && *s == ' ')
             s++;
         const char *forset = NULL;
@@ -114,20 +127,14 @@ int aems_ccx_dat_parse(const char *text, size_t len, aems_ccx_dat *out, aems_err
                     t.time = v;
             }
             /* the values: the next non-blank line */
-            const char *v = eol < end ? eol + 1 : end;
+            const char *v, *veol;
             int found = 0;
-            while (v < end) {
-                const char *veol = memchr(v, '\n', (size_t)(end - v));
-                if (!veol)
-                    veol = end;
-                lineno++;
+            while (next_line(&c, &v, &veol)) {
                 const char *w = v;
                 while (w < veol && isspace((unsigned char)*w))
                     w++;
-                if (w == veol) {
-                    v = veol < end ? veol + 1 : end;
+                if (w == veol)
                     continue;
-                }
                 int k;
                 while (t.n < 6 && (k = parse_number(&w, veol, &t.v[t.n])) == 1)
                     t.n++;
@@ -136,10 +143,9 @@ int aems_ccx_dat_parse(const char *text, size_t len, aems_ccx_dat *out, aems_err
                     return aems_error_set(err, AEMS_EPARSE,
                                           "line %ld: set %s: expected the values of "
                                           "'total %s', found '%.*s'",
-                                          lineno, t.set, t.what, (int)(veol - v), v);
+                                          c.lineno, t.set, t.what, (int)(veol - v), v);
                 }
                 found = 1;
-                eol = veol;
                 break;
             }
             if (!found) {
@@ -160,8 +166,6 @@ int aems_ccx_dat_parse(const char *text, size_t len, aems_ccx_dat *out, aems_err
             }
             out->totals[out->n++] = t;
         }
-        (void)n;
-        p = eol < end ? eol + 1 : end;
     }
     return AEMS_OK;
 }
