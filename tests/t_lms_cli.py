@@ -2,6 +2,7 @@
 """t_lms_cli.py - `aems lms`: the JSON interface (keys, units, null times), the CSV history,
 the summary and the exit codes on bad input (issue #2 item 4)."""
 import csv
+import math
 import json
 import os
 import subprocess
@@ -78,12 +79,39 @@ with tempfile.TemporaryDirectory() as d:
     check(rows[0] == ["t_s", "x1_m", "x2_m", "v1_m_per_s", "v2_m_per_s", "a1_m_per_s2",
                       "a2_m_per_s2", "decel1_g", "d1_m", "d2_m", "f1_N", "f2_N", "ke_J",
                       "work1_J", "work2_J", "stored1_J", "stored2_J", "mode1", "mode2",
-                      "event"], "CSV header with units")
+                      "event", "decel1_cfc60_g"], "CSV header with units")
     check(len(rows) > 1001, "CSV has >= 1001 samples at 1e-4 s (%d)" % len(rows))
     check(float(rows[1][0]) == 0.0 and abs(float(rows[-1][0]) - 0.1) < 1e-12, "CSV spans 0..t_end")
     check(rows[1][3] == "10", "v1(0) = V0")
     check(any(r[19] == "1" for r in rows[1:]), "CSV marks event rows")
     check(not [n for n in os.listdir(d) if n != "h.csv"], "no temporary file left")
+    # decel1_cfc60_g: SAE J211-1 CFC 60 (2-pole Butterworth, forward then backward, each
+    # pass starting in steady state at its first value) of decel1_g on the 10 kHz rows,
+    # computed here independently of aems's filter
+    grid = [r for r in rows[1:] if r[19] == "0" and abs(float(r[0]) / 1e-4 - round(float(r[0]) / 1e-4)) < 1e-6]
+    check(len(grid) == 1001, "10 kHz rows: %d" % len(grid))
+    x = [float(r[7]) for r in grid]
+    T = 1e-4
+    wd = 2 * math.pi * 60 * 2.0775
+    wa = math.sin(wd * T / 2) / math.cos(wd * T / 2)
+    den = 1 + math.sqrt(2) * wa + wa * wa
+    a0 = wa * wa / den
+    b1 = -2 * (wa * wa - 1) / den
+    b2 = (-1 + math.sqrt(2) * wa - wa * wa) / den
+
+    def cfc_pass(v):
+        y = [v[0], v[0]]
+        xs = [v[0], v[0]] + v
+        for i in range(2, len(xs)):
+            y.append(a0 * xs[i] + 2 * a0 * xs[i - 1] + a0 * xs[i - 2] + b1 * y[-1] + b2 * y[-2])
+        return y[2:]
+
+    want = cfc_pass(cfc_pass(x)[::-1])[::-1]
+    got = [float(r[20]) for r in grid]
+    err_g = max(abs(a - b) for a, b in zip(got, want))
+    check(err_g < 1e-6, "decel1_cfc60_g is CFC 60 of decel1_g: max difference %.3g g" % err_g)
+    check(all(r[20] != "" for r in rows[1:]), "decel1_cfc60_g on every row")
+    check(max(got) < max(x), "CFC 60 peak %.4f g below the raw %.4f g" % (max(got), max(x)))
     # one history writer: `aems lms --csv` of the built-in case is aems run's lms_history.csv
     run_dir = os.path.join(d, "run")
     subprocess.run([AEMS, "run", "-o", run_dir], capture_output=True)
@@ -91,6 +119,11 @@ with tempfile.TemporaryDirectory() as d:
     with open(os.path.join(d, "builtin.csv"), "rb") as f, \
             open(os.path.join(run_dir, "lms_history.csv"), "rb") as g:
         check(rc == 0 and f.read() == g.read(), "aems lms --csv = lms_history.csv of aems run")
+    # the column's peak is the run's CFC 60 peak (summary.json, one filter)
+    with open(os.path.join(d, "builtin.csv")) as f:
+        peak = max(float(r["decel1_cfc60_g"]) for r in csv.DictReader(f))
+    want = json.load(open(os.path.join(run_dir, "summary.json")))["metrics"]["peak_decel_cfc_g"]
+    check(abs(peak - want) < 1e-8 * want, "CSV CFC 60 peak %.10g = summary.json %.10g" % (peak, want))
     # an unwritable CSV path: exit 2, nothing written
     rc, _, err = run("--csv", os.path.join(d, "no", "such", "dir.csv"), *T2)
     check(rc == 2 and "cannot write" in err, "unwritable --csv: exit 2 (%d, %s)" % (rc, err))

@@ -13,9 +13,35 @@ trap 'rm -rf "$d"' EXIT
 fail() { echo "t_output_special: FAIL: $*" >&2; exit 1; }
 head1="t_s,x1_m,x2_m"
 
-# a FIFO with a reader: the CSV arrives through it, the FIFO stays a FIFO
+# a FIFO with a reader: the CSV arrives through it, the FIFO stays a FIFO. The reader opens
+# the FIFO (non-blocking, so it does not wait for a writer) and only then says it is ready;
+# aems starts after that, so a loaded machine cannot start aems before a reader exists
+# (a `cat pipe &` may not have reached its open yet: "a FIFO that no process reads").
 mkfifo "$d/pipe"
-cat "$d/pipe" >"$d/got" & reader=$!
+/usr/bin/python3 -c '
+import os, select, sys
+fd = os.open(sys.argv[1], os.O_RDONLY | os.O_NONBLOCK)
+open(sys.argv[2], "w").close()
+out = open(sys.argv[3], "wb")
+p = select.poll()
+p.register(fd, select.POLLIN)
+# Linux reports no POLLHUP before a first writer: poll waits for aems; after it closed,
+# POLLHUP with nothing left to read is the end (also when it wrote nothing)
+for _ in range(600):
+    ev = p.poll(1000)
+    hup = any(e & select.POLLHUP for _, e in ev)
+    try:
+        b = os.read(fd, 65536)
+    except BlockingIOError:
+        continue
+    if b:
+        out.write(b)
+    elif hup:
+        break
+' "$d/pipe" "$d/ready" "$d/got" & reader=$!
+i=0
+while [ ! -e "$d/ready" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+[ -e "$d/ready" ] || fail "the FIFO reader did not start"
 timeout 30 "$AEMS" lms --csv "$d/pipe" >/dev/null 2>"$d/e" || fail "lms --csv FIFO: $(cat "$d/e")"
 wait $reader
 [ -p "$d/pipe" ] || fail "the FIFO was replaced"

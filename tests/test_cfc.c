@@ -295,6 +295,49 @@ static void test_decel_measures(void **state)
     assert_true(isnan(peak) && isnan(clip));
 }
 
+/* The history CSV's CFC 60 column (lms_csv.c): the filtered record interpolated at a row's
+ * time, worked by hand: samples 1, 3, 2 at 0, 0.1, 0.2 ms; t = 0.05 ms is halfway (2),
+ * 0.175 ms three quarters into [3, 2] (2.25); before 0 and past the end the end values. */
+static void test_history_cfc_interpolation(void **state)
+{
+    (void)state;
+    const double g[3] = {1.0, 3.0, 2.0};
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, 0.0), 1.0, 0);
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, 0.5e-4), 2.0, 1e-12);
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, 1.75e-4), 2.25, 1e-12);
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, 2e-4), 2.0, 0);
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, 5e-4), 2.0, 0);
+    assert_close(aems_lms_history_cfc_at(g, 3, 1e-4, -1e-4), 1.0, 0);
+    assert_true(isnan(aems_lms_history_cfc_at(NULL, 0, 1e-4, 0.0)));
+}
+
+/* The column's filter is CFC 60 of -a1/g on the run's a1 record: a constant 98.0665 m/s^2
+ * deceleration record (steady state) stays 10 g through both passes; no a1 record gives no
+ * column (NULL, 0: the rows get an empty field). */
+static void test_history_cfc60_record(void **state)
+{
+    (void)state;
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    double a1[50];
+    for (size_t i = 0; i < 50; i++)
+        a1[i] = -10.0 * AEMS_G_M_PER_S2;
+    r.a1_m_per_s2 = a1;
+    r.n_a1 = 50;
+    r.a1_dt_s = 1e-4;
+    double *g = NULL;
+    size_t n = 0;
+    assert_int_equal(aems_lms_history_cfc60(&r, &g, &n, NULL), AEMS_OK);
+    assert_int_equal(n, 50);
+    for (size_t i = 0; i < n; i++)
+        assert_close(g[i], 10.0, 1e-9);
+    free(g);
+    r.n_a1 = 0;
+    assert_int_equal(aems_lms_history_cfc60(&r, &g, &n, NULL), AEMS_OK);
+    assert_null(g);
+    assert_int_equal(n, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -309,6 +352,8 @@ int main(void)
         cmocka_unit_test(test_clip_cumulative),
         cmocka_unit_test(test_clip_matches_definition),
         cmocka_unit_test(test_decel_measures),
+        cmocka_unit_test(test_history_cfc_interpolation),
+        cmocka_unit_test(test_history_cfc60_record),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -252,14 +252,38 @@ int aems_lms_simulate(const aems_lms_case *c, const aems_lms_options *o, aems_lm
 /* The time history of r as CSV on fp, one row per sample (output interval plus every event),
  * header with units: t_s, x1_m, x2_m, v1_m_per_s, v2_m_per_s, a1_m_per_s2, a2_m_per_s2,
  * decel1_g, d1_m, d2_m, f1_N, f2_N, ke_J, work1_J, work2_J, stored1_J, stored2_J, mode1,
- * mode2, event; numbers %.10g. The one writer of lms_history.csv (aems run) and of
- * `aems lms --csv` (docs/lms-model.md). AEMS_EIO when fp reports a write error. */
+ * mode2, event, decel1_cfc60_g; numbers %.10g. decel1_cfc60_g is -a1/g through the SAE J211
+ * CFC 60 filter (phaseless) of r's uniform a1 record (options.a1_dt_s, 10 kHz in aems run and
+ * aems lms --csv), linearly interpolated at the row's time; empty when r has no a1 record.
+ * The one writer of lms_history.csv (aems run) and of `aems lms --csv` (docs/lms-model.md).
+ * AEMS_EIO when fp reports a write error. */
 int aems_lms_history_write_csv(const aems_lms_result *r, FILE *fp, aems_error *err);
 
-/* Its header line and one sample's row, for a history streamed through
- * aems_lms_options.history_sink (`aems lms --csv`): the same bytes as the whole writer. */
+/* Its header line and one sample's row with its filtered deceleration (NAN: empty field). */
 void aems_lms_history_write_csv_header(FILE *fp);
-void aems_lms_history_write_csv_row(FILE *fp, const aems_lms_sample *s);
+void aems_lms_history_write_csv_row(FILE *fp, const aems_lms_sample *s, double decel_cfc60_g);
+
+/* The CFC 60 payload deceleration (g) of r's a1 record, in a new array (*decel_g, *n; the
+ * caller frees it; NULL and 0 when r has no a1 record), sampled at k * r->a1_dt_s. */
+int aems_lms_history_cfc60(const aems_lms_result *r, double **decel_g, size_t *n,
+                           aems_error *err);
+
+/* decel_g (n samples at k * dt_s) linearly interpolated at t_s; held at its first and last
+ * value outside; NAN when there are no samples. */
+double aems_lms_history_cfc_at(const double *decel_g, size_t n, double dt_s, double t_s);
+
+/* A streamed history (`aems lms --csv`): aems_lms_history_spool_sink as
+ * aems_lms_options.history_sink (user: the spool) writes each sample as it is made into an
+ * unlinked temporary file in $TMPDIR (default /tmp; sizeof(aems_lms_sample) bytes a sample);
+ * after the run, aems_lms_history_spool_write_csv writes the same CSV as
+ * aems_lms_history_write_csv of the held history, the CFC 60 column included (r: the run's
+ * result, for its a1 record). Memory stays independent of the number of rows. */
+typedef struct aems_lms_history_spool aems_lms_history_spool;
+int aems_lms_history_spool_open(aems_lms_history_spool **s, aems_error *err);
+int aems_lms_history_spool_sink(const aems_lms_sample *p, void *user);
+int aems_lms_history_spool_write_csv(aems_lms_history_spool *s, const aems_lms_result *r,
+                                     FILE *fp, aems_error *err);
+void aems_lms_history_spool_close(aems_lms_history_spool *s);
 
 #ifdef __cplusplus
 }

@@ -11,6 +11,7 @@
 #include "aems/crush.h"
 #include "aems/crush_report.h"
 #include "aems/design.h"
+#include "aems/filter.h"
 #include "aems/lms_json.h"
 #include "aems/pipeline.h"
 #include "cli.h"
@@ -134,16 +135,6 @@ static void print_summary(const aems_lms_case *c, const aems_lms_result *r)
     }
 }
 
-/* The LMS history sink of --csv: each sample is written as it is made by the LMS stage's one
- * CSV writer (the columns of lms_history.csv), so a history of 10^7 samples costs no memory
- * (issue 12 F13). Non-zero when the stream failed. */
-static int write_csv_row(const aems_lms_sample *p, void *user)
-{
-    FILE *fp = user;
-    aems_lms_history_write_csv_row(fp, p);
-    return ferror(fp) ? -1 : 0;
-}
-
 int aems_cli_lms(int argc, char **argv)
 {
     aems_lms_case c;
@@ -208,27 +199,38 @@ int aems_cli_lms(int argc, char **argv)
         c = tuned.lms;
     }
     opt.record_history = csv != NULL;
+    if (csv)
+        opt.a1_dt_s = AEMS_DECEL_DT_S; /* the 10 kHz record of the CSV's CFC 60 column */
     /* estimated memory and time refused past the budget before the run (the CSV streams) */
     aems_budget_estimate need;
     aems_pipeline_estimate_lms(&c, &opt, tuning == AEMS_TUNING_CRUSH, csv != NULL, &need);
     if (cli_check_budget("lms", "the case", &need, &budget) != 0)
         return AEMS_EXIT_INPUT;
-    /* the CSV is written row by row as the run makes its samples, into a temporary file
-     * renamed over FILE only when the run and the writes succeeded */
+    /* the rows go to a spool file as the run makes them (the history is never held), and
+     * after the run, with the CFC 60 column, into a temporary file renamed over FILE only
+     * when the run and the writes succeeded (aems_lms_history_spool_write_csv) */
     aems_atomic_file *af = NULL;
+    aems_lms_history_spool *spool = NULL;
     FILE *csv_fp = NULL;
     if (csv) {
         if (aems_atomic_open(csv, &af, &csv_fp, &err) != AEMS_OK) {
             fprintf(stderr, "aems lms: %s\n", err.message);
             return AEMS_EXIT_INPUT;
         }
-        aems_lms_history_write_csv_header(csv_fp);
-        opt.history_sink = write_csv_row;
-        opt.history_sink_user = csv_fp;
+        if (aems_lms_history_spool_open(&spool, &err) != AEMS_OK) {
+            aems_atomic_abort(af);
+            fprintf(stderr, "aems lms: %s\n", err.message);
+            return AEMS_EXIT_INPUT;
+        }
+        opt.history_sink = aems_lms_history_spool_sink;
+        opt.history_sink_user = spool;
     }
     aems_lms_result r;
     aems_lms_result_init(&r);
     int rc = aems_pipeline_lms(&c, &opt, &r, &err);
+    if (rc == AEMS_OK && spool)
+        rc = aems_lms_history_spool_write_csv(spool, &r, csv_fp, &err);
+    aems_lms_history_spool_close(spool);
     if (rc != AEMS_OK) {
         if (af)
             aems_atomic_abort(af);
