@@ -213,6 +213,14 @@ int aems_pipeline_load(const char *path, aems_design *d, aems_design_diags *diag
 int aems_pipeline_lms(const aems_lms_case *c, const aems_lms_options *o, aems_lms_result *r,
                       aems_error *err);
 
+/* 2b. The same with the history as CSV on csv (`aems lms --csv`): the rows of
+ * aems_lms_history_write_csv, streamed through a spool file while the run goes (o's history
+ * options are replaced: history on, the 10 kHz a1 record for the CFC 60 column) and written
+ * after it, so the history is never held (r->n_history stays 0). AEMS_EIO when the spool or
+ * csv cannot be written. */
+int aems_pipeline_lms_csv(const aems_lms_case *c, const aems_lms_options *o,
+                          aems_lms_result *r, FILE *csv, aems_error *err);
+
 /* 3. The sweep of r and γ (ρ, V0) and the choice of r and γ (paper §3.1). Its configuration
  * comes from a design (aems_pipeline_sweep_config) or is the paper's Table 2 study
  * (aems_sweep_config_preliminary). */

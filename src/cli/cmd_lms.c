@@ -200,7 +200,7 @@ int aems_cli_lms(int argc, char **argv)
     }
     opt.record_history = csv != NULL;
     if (csv)
-        opt.a1_dt_s = AEMS_DECEL_DT_S; /* the 10 kHz record of the CSV's CFC 60 column */
+        opt.a1_dt_s = AEMS_DECEL_DT_S; /* as aems_pipeline_lms_csv runs it (the estimate) */
     /* estimated memory and time refused past the budget before the run (the CSV streams) */
     aems_budget_estimate need;
     aems_pipeline_estimate_lms(&c, &opt, tuning == AEMS_TUNING_CRUSH, csv != NULL, &need);
@@ -208,29 +208,17 @@ int aems_cli_lms(int argc, char **argv)
         return AEMS_EXIT_INPUT;
     /* the rows go to a spool file as the run makes them (the history is never held), and
      * after the run, with the CFC 60 column, into a temporary file renamed over FILE only
-     * when the run and the writes succeeded (aems_lms_history_spool_write_csv) */
+     * when the run and the writes succeeded (aems_pipeline_lms_csv) */
     aems_atomic_file *af = NULL;
-    aems_lms_history_spool *spool = NULL;
     FILE *csv_fp = NULL;
-    if (csv) {
-        if (aems_atomic_open(csv, &af, &csv_fp, &err) != AEMS_OK) {
-            fprintf(stderr, "aems lms: %s\n", err.message);
-            return AEMS_EXIT_INPUT;
-        }
-        if (aems_lms_history_spool_open(&spool, &err) != AEMS_OK) {
-            aems_atomic_abort(af);
-            fprintf(stderr, "aems lms: %s\n", err.message);
-            return AEMS_EXIT_INPUT;
-        }
-        opt.history_sink = aems_lms_history_spool_sink;
-        opt.history_sink_user = spool;
+    if (csv && aems_atomic_open(csv, &af, &csv_fp, &err) != AEMS_OK) {
+        fprintf(stderr, "aems lms: %s\n", err.message);
+        return AEMS_EXIT_INPUT;
     }
     aems_lms_result r;
     aems_lms_result_init(&r);
-    int rc = aems_pipeline_lms(&c, &opt, &r, &err);
-    if (rc == AEMS_OK && spool)
-        rc = aems_lms_history_spool_write_csv(spool, &r, csv_fp, &err);
-    aems_lms_history_spool_close(spool);
+    int rc = csv ? aems_pipeline_lms_csv(&c, &opt, &r, csv_fp, &err)
+                 : aems_pipeline_lms(&c, &opt, &r, &err);
     if (rc != AEMS_OK) {
         if (af)
             aems_atomic_abort(af);

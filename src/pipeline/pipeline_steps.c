@@ -3,6 +3,7 @@
  * other command of the CLI runs the ones it needs, so that no command reaches a stage by
  * itself (docs/architecture.md). */
 #include "aems/pipeline.h"
+#include "aems/filter.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -44,6 +45,25 @@ int aems_pipeline_lms(const aems_lms_case *c, const aems_lms_options *o, aems_lm
     aems_olc_result olc;
     rc = aems_pipeline_olc_of(r, c->v0_m_per_s, AEMS_OLC_CFC_DEFAULT, &olc, err);
     r->metrics.olc_g = olc.olc_g;
+    return rc;
+}
+
+int aems_pipeline_lms_csv(const aems_lms_case *c, const aems_lms_options *o,
+                          aems_lms_result *r, FILE *csv, aems_error *err)
+{
+    aems_lms_history_spool *spool = NULL;
+    int rc = aems_lms_history_spool_open(&spool, err);
+    if (rc != AEMS_OK)
+        return rc;
+    aems_lms_options lo = *o;
+    lo.record_history = 1;
+    lo.a1_dt_s = AEMS_DECEL_DT_S; /* the 10 kHz record of the CFC 60 column */
+    lo.history_sink = aems_lms_history_spool_sink;
+    lo.history_sink_user = spool;
+    rc = aems_pipeline_lms(c, &lo, r, err);
+    if (rc == AEMS_OK)
+        rc = aems_lms_history_spool_write_csv(spool, r, csv, err);
+    aems_lms_history_spool_close(spool);
     return rc;
 }
 
