@@ -6,45 +6,31 @@
 
 #include "aems/crush.h"
 #include "ceilings.h"
+#include "names.h"
 
 static const char *const mode_names[] = {"auto", "symmetric", "mixed", "extensional"};
 static const char *const flow_names[] = {"ultimate", "mean", "yield"};
 
-/* index of s in names[0..n), or -1 */
-static int name_index(const char *const *names, int n, const char *s)
-{
-    for (int k = 0; s && k < n; k++)
-        if (!strcmp(s, names[k]))
-            return k;
-    return -1;
-}
-
 const char *aems_crush_mode_name(int mode)
 {
-    return mode >= 0 && mode < 4 ? mode_names[mode] : NULL;
+    return name_of(mode_names, 4, mode, NULL);
 }
 
 int aems_crush_mode_parse(const char *s, aems_crush_mode *out)
 {
     int k = name_index(mode_names, 4, s);
-    if (k < 0)
-        return AEMS_EINVAL;
-    *out = (aems_crush_mode)k;
-    return AEMS_OK;
+    return k < 0 ? AEMS_EINVAL : (*out = (aems_crush_mode)k, AEMS_OK);
 }
 
 const char *aems_flow_stress_name(int flow)
 {
-    return flow >= 0 && flow < 3 ? flow_names[flow] : NULL;
+    return name_of(flow_names, 3, flow, NULL);
 }
 
 int aems_flow_stress_parse(const char *s, aems_flow_stress *out)
 {
     int k = name_index(flow_names, 3, s);
-    if (k < 0)
-        return AEMS_EINVAL;
-    *out = (aems_flow_stress)k;
-    return AEMS_OK;
+    return k < 0 ? AEMS_EINVAL : (*out = (aems_flow_stress)k, AEMS_OK);
 }
 
 /* W&A 1983 eqs. 7.1–7.4: a rectangular tube b × h folds like a square tube of side (b + h)/2. */

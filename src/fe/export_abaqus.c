@@ -13,41 +13,14 @@
 #include "export_common.h"
 #include "fe_format.h"
 
-/* Free-format fixed-point number: fe_fmt_fixed without the padding and without trailing
- * zeros (one digit kept after the point), so round coordinates stay short. */
-static size_t put_fixed(char *dst, double v, int dec)
-{
-    char tmp[32];
-    if (fe_fmt_fixed(tmp, v, dec, 30))
-        return 0;
-    size_t s = 0, e = 30;
-    while (tmp[s] == ' ')
-        s++;
-    while (tmp[e - 1] == '0' && tmp[e - 2] != '.')
-        e--;
-    memcpy(dst, tmp + s, e - s);
-    return e - s;
-}
-
-static size_t put_int(char *dst, long v)
-{
-    char tmp[24];
-    fe_fmt_int(tmp, v, 20);
-    size_t s = 0;
-    while (tmp[s] == ' ')
-        s++;
-    memcpy(dst, tmp + s, 20 - s);
-    return 20 - s;
-}
-
 static void node_line(fe_out *o, long id, const double xyz[3], double scale, int dec)
 {
     char *p = fe_out_reserve(o, 128), *q = p;
-    q += put_int(q, id);
+    q += fe_put_int(q, id);
     for (int k = 0; k < 3; k++) {
         *q++ = ',';
         *q++ = ' ';
-        q += put_fixed(q, xyz[k] * scale, dec);
+        q += fe_put_fixed(q, xyz[k] * scale, dec);
     }
     *q++ = '\n';
     fe_out_commit(o, (size_t)(q - p));
@@ -64,7 +37,7 @@ static void il_add(inp_list *l, long id)
     char *p = fe_out_reserve(l->o, 32), *q = p;
     if (l->n)
         *q++ = ',', *q++ = ' ';
-    q += put_int(q, id);
+    q += fe_put_int(q, id);
     if (++l->n == 16) {
         *q++ = '\n';
         l->n = 0;
@@ -145,9 +118,9 @@ int aems_inp_write_mesh(FILE *out, const aems_mesh *m, const aems_inp_mesh_optio
         for (long k = 0; k < p->elem_count; k++) {
             aems_mesh_part_element(m, p, k, &id, n);
             char *s = fe_out_reserve(o, 128), *q = s;
-            q += put_int(q, id);
+            q += fe_put_int(q, id);
             for (int c = 0; c < 4; c++)
-                *q++ = ',', *q++ = ' ', q += put_int(q, n[c]);
+                *q++ = ',', *q++ = ' ', q += fe_put_int(q, n[c]);
             *q++ = '\n';
             fe_out_commit(o, (size_t)(q - s));
         }

@@ -60,32 +60,22 @@ static char *vreserve(vtu *v, size_t len)
     return v->buf + v->n;
 }
 
+/* An integer (fe_put_int) and a blank. */
 static size_t put_int(char *dst, long x)
 {
-    char tmp[24];
-    fe_fmt_int(tmp, x, 20);
-    size_t s = 0;
-    while (tmp[s] == ' ')
-        s++;
-    memcpy(dst, tmp + s, 20 - s);
-    dst[20 - s] = ' ';
-    return 21 - s;
+    size_t n = fe_put_int(dst, x);
+    dst[n] = ' ';
+    return n + 1;
 }
 
-/* A fixed-point number and a blank, without padding or trailing zeros. */
+/* A fixed-point number (fe_put_fixed: no padding, no trailing zeros) and a blank. */
 static size_t put_fixed(char *dst, double x, int dec)
 {
-    char tmp[32];
-    if (fe_fmt_fixed(tmp, x, dec, 30))
+    size_t n = fe_put_fixed(dst, x, dec);
+    if (!n)
         return 0;
-    size_t s = 0, e = 30;
-    while (tmp[s] == ' ')
-        s++;
-    while (tmp[e - 1] == '0' && tmp[e - 2] != '.')
-        e--;
-    memcpy(dst, tmp + s, e - s);
-    dst[e - s] = ' ';
-    return e - s + 1;
+    dst[n] = ' ';
+    return n + 1;
 }
 
 static void vnl(vtu *v)
@@ -93,6 +83,20 @@ static void vnl(vtu *v)
     char *p = vreserve(v, 1);
     *p = '\n';
     v->n++;
+}
+
+/* One part's cell value `item` (len bytes) for each of its `count` elements, `per_line` to a
+ * line, then a newline. */
+static void cell_repeat(vtu *v, const char *item, size_t len, long count, long per_line)
+{
+    for (long k = 0; k < count; k++) {
+        char *d = vreserve(v, len);
+        memcpy(d, item, len);
+        v->n += len;
+        if (k % per_line == per_line - 1)
+            vnl(v);
+    }
+    vnl(v);
 }
 
 /* Start a <DataArray> with its attributes; `ncomp` 0 leaves NumberOfComponents out. */
@@ -124,14 +128,7 @@ static int cell_ints(vtu *v, const aems_mesh *m, const char *name, int what)
         long x = what == 0 ? p->id : what == 1 ? p->member : what == 2 ? p->region : p->instance;
         char item[24];
         size_t len = put_int(item, x);
-        for (long k = 0; k < p->elem_count; k++) {
-            char *d = vreserve(v, len);
-            memcpy(d, item, len);
-            v->n += len;
-            if (k % 16 == 15)
-                vnl(v);
-        }
-        vnl(v);
+        cell_repeat(v, item, len, p->elem_count, 16);
     }
     return array_end(v);
 }
@@ -242,14 +239,7 @@ static int write_grid(vtu *v, const aems_mesh *m, const aems_unit_scale *u)
         const aems_mesh_part *p = aems_mesh_part_get(m, i);
         char item[40];
         size_t len = put_fixed(item, p->thickness_m * u->length, 10);
-        for (long k = 0; k < p->elem_count; k++) {
-            char *d = vreserve(v, len);
-            memcpy(d, item, len);
-            v->n += len;
-            if (k % 8 == 7)
-                vnl(v);
-        }
-        vnl(v);
+        cell_repeat(v, item, len, p->elem_count, 8);
     }
     if (array_end(v) || xmlTextWriterEndElement(w) < 0)
         return -1;

@@ -64,11 +64,10 @@ static int put_reversed(char *dst, const char *tmp, int n, int width)
     return 0;
 }
 
-int fe_fmt_int(char *dst, long v, int width)
+/* The whole part u (its digits, at least one, then '-' when neg) after the n characters that
+ * tmp already holds last-first, all right-aligned in `width` (put_reversed). */
+static int put_whole(char *dst, char *tmp, int n, uint64_t u, int neg, int width)
 {
-    char tmp[24];
-    int n = 0, neg = v < 0;
-    unsigned long u = neg ? 0UL - (unsigned long)v : (unsigned long)v;
     do {
         tmp[n++] = (char)('0' + u % 10);
         u /= 10;
@@ -76,6 +75,14 @@ int fe_fmt_int(char *dst, long v, int width)
     if (neg)
         tmp[n++] = '-';
     return put_reversed(dst, tmp, n, width);
+}
+
+int fe_fmt_int(char *dst, long v, int width)
+{
+    char tmp[24];
+    int neg = v < 0;
+    unsigned long u = neg ? 0UL - (unsigned long)v : (unsigned long)v;
+    return put_whole(dst, tmp, 0, u, neg, width);
 }
 
 int fe_fmt_real(char *dst, double v, int width)
@@ -132,13 +139,32 @@ int fe_fmt_fixed(char *dst, double v, int decimals, int width)
         u /= 10;
     }
     tmp[n++] = '.';
-    do {
-        tmp[n++] = (char)('0' + u % 10);
-        u /= 10;
-    } while (u);
-    if (neg)
-        tmp[n++] = '-';
-    return put_reversed(dst, tmp, n, width);
+    return put_whole(dst, tmp, n, u, neg, width);
+}
+
+size_t fe_put_int(char *dst, long v)
+{
+    char tmp[24];
+    fe_fmt_int(tmp, v, 20);
+    size_t s = 0;
+    while (tmp[s] == ' ')
+        s++;
+    memcpy(dst, tmp + s, 20 - s);
+    return 20 - s;
+}
+
+size_t fe_put_fixed(char *dst, double v, int dec)
+{
+    char tmp[32];
+    if (fe_fmt_fixed(tmp, v, dec, 30))
+        return 0;
+    size_t s = 0, e = 30;
+    while (tmp[s] == ' ')
+        s++;
+    while (tmp[e - 1] == '0' && tmp[e - 2] != '.')
+        e--;
+    memcpy(dst, tmp + s, e - s);
+    return e - s;
 }
 
 int fe_fmt_g(char *dst, size_t size, double v)

@@ -39,6 +39,15 @@ int fe_fmt_real(char *dst, double v, int width);
  * not fit. Fast (no printf). */
 int fe_fmt_fixed(char *dst, double v, int decimals, int width);
 
+/* Free-format integer: fe_fmt_int without the padding. Writes at most 20 bytes (no NUL) and
+ * returns how many. */
+size_t fe_put_int(char *dst, long v);
+
+/* Free-format fixed point: fe_fmt_fixed without the padding and without trailing zeros (one
+ * digit kept after the point), so round coordinates stay short. Writes at most 30 bytes (no
+ * NUL) and returns how many; 0 if it does not fit. */
+size_t fe_put_fixed(char *dst, double v, int dec);
+
 /* Decimals of fe_fmt_fixed that fit any |v| <= maxabs in `width` (at most 10). */
 int fe_fixed_decimals(double maxabs, int width);
 

@@ -21,33 +21,28 @@ void aems_fe_listing_init(aems_fe_listing *l)
     l->energy_error_last = NAN;
 }
 
-/* Lines of text as (pointer, length) one after the other. */
+/* Lines of text one after the other. */
 typedef struct lines {
     const char *p, *end;
 } lines;
 
-static int next_line(lines *ls, const char **s, size_t *n)
+/* The next line (without its "\n" or "\r\n") as a NUL-ended string in buf, truncated to
+ * size - 1 bytes; 0 at the end of the text (buf untouched). */
+static int next_line(lines *ls, char *buf, size_t size)
 {
     if (ls->p >= ls->end)
         return 0;
-    const char *e = memchr(ls->p, '\n', (size_t)(ls->end - ls->p));
+    const char *s = ls->p, *e = memchr(s, '\n', (size_t)(ls->end - s));
     if (!e)
         e = ls->end;
-    *s = ls->p;
-    *n = (size_t)(e - ls->p);
-    if (*n && (*s)[*n - 1] == '\r')
-        (*n)--;
+    size_t n = (size_t)(e - s);
+    if (n && s[n - 1] == '\r')
+        n--;
     ls->p = e < ls->end ? e + 1 : e;
-    return 1;
-}
-
-/* The line as a NUL-ended string in buf (truncated). */
-static const char *cstr(char *buf, size_t size, const char *s, size_t n)
-{
     size_t k = n < size - 1 ? n : size - 1;
     memcpy(buf, s, k);
     buf[k] = '\0';
-    return buf;
+    return 1;
 }
 
 static void add_message(aems_fe_message *list, size_t *n, int id, const char *text)
@@ -90,12 +85,9 @@ static int elapsed(const char *line, double *out)
 void aems_fe_listing_parse_starter(const char *text, size_t len, aems_fe_listing *l)
 {
     lines ls = {text, text + len};
-    const char *s;
-    size_t n;
     char line[512];
     l->starter_found = 1;
-    while (next_line(&ls, &s, &n)) {
-        cstr(line, sizeof line, s, n);
+    while (next_line(&ls, line, sizeof line)) {
         int count;
         char word[16];
         if (sscanf(line, " %d %15s", &count, word) == 2 && !strncmp(line, "      ", 6)) {
@@ -108,11 +100,8 @@ void aems_fe_listing_parse_starter(const char *text, size_t len, aems_fe_listing
         int is_warn = sscanf(line, "WARNING ID : %d", &id) == 1;
         int is_err = !is_warn && sscanf(line, "ERROR ID : %d", &id) == 1;
         if (is_warn || is_err) {
-            const char *s2;
-            size_t n2;
             char what[512] = "";
-            if (next_line(&ls, &s2, &n2))
-                cstr(what, sizeof what, s2, n2);
+            next_line(&ls, what, sizeof what);
             if (is_warn)
                 add_message(l->warnings, &l->n_warnings, id, what);
             else
@@ -129,13 +118,10 @@ void aems_fe_listing_parse_starter(const char *text, size_t len, aems_fe_listing
 void aems_fe_listing_parse_engine(const char *text, size_t len, aems_fe_listing *l)
 {
     lines ls = {text, text + len};
-    const char *s;
-    size_t n;
     char line[512];
     l->engine_found = 1;
     int in_cycles = 0;
-    while (next_line(&ls, &s, &n)) {
-        cstr(line, sizeof line, s, n);
+    while (next_line(&ls, line, sizeof line)) {
         if (strstr(line, "NORMAL TERMINATION"))
             l->completed = 1;
         long cyc;

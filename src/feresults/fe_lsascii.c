@@ -277,6 +277,37 @@ static int matsum_line(builder *b, const char *s, long line, long *part)
     return 0;
 }
 
+/* The number after `key` in the state line s (the output time); b->rc when either is
+ * missing. */
+static int number_after(builder *b, const char *s, const char *key, long line, double *t)
+{
+    const char *p = strstr(s, key);
+    if (!p)
+        return fail(b, line, "no '%s' in the state line", key);
+    char *stop;
+    size_t k = strlen(key);
+    *t = strtod(p + k, &stop);
+    if (stop == p + k)
+        return fail(b, line, "no number after '%s'", key);
+    return 0;
+}
+
+/* Be in the state at time t: a new one unless the current state is at t already. */
+static int state_at(builder *b, double t, long line)
+{
+    return b->in_state && t == b->time ? 0 : state_begin(b, t, line);
+}
+
+/* The n values v of one item (group, id) of a group file, named var[0..n). */
+static int put_group(builder *b, const char *group, long id, const char *const *var,
+                     const double *v, int n, long line)
+{
+    for (int k = 0; k < n; k++)
+        if (put(b, AEMS_TH_GROUP, group, id, var[k], "", v[k], line))
+            return b->rc;
+    return 0;
+}
+
 /* rwforc: "time wall# normal x y z" lines; the others (header, "seg#", segments, "total
  * force") are not read. */
 static int rwforc_line(builder *b, const char *s, long line)
@@ -296,30 +327,20 @@ static int rwforc_line(builder *b, const char *s, long line)
         return fail(b, line, "%s", "expected time, wall#, normal, x, y and z force");
     if (v[1] != floor(v[1]) || v[1] < 0)
         return fail(b, line, "%s", "the wall number is not a whole number");
-    if (!b->in_state || v[0] != b->time)
-        if (state_begin(b, v[0], line))
-            return b->rc;
+    if (state_at(b, v[0], line))
+        return b->rc;
     static const char *const var[4] = {"FN", "FX", "FY", "FZ"};
-    for (int k = 0; k < 4; k++)
-        if (put(b, AEMS_TH_GROUP, "RWFORC", (long)v[1], var[k], "", v[2 + k], line))
-            return b->rc;
-    return 0;
+    return put_group(b, "RWFORC", (long)v[1], var, v + 2, 4, line);
 }
 
 /* nodout: the state line, the column line (translations or rotations), the node lines. */
 static int nodout_line(builder *b, const char *s, long line, int *rot)
 {
     if (strstr(s, "n o d a l   p r i n t   o u t")) {
-        const char *p = strstr(s, "at time");
-        if (!p)
-            return fail(b, line, "%s", "no 'at time' in the state line");
-        char *stop;
-        double t = strtod(p + 7, &stop);
-        if (stop == p + 7)
-            return fail(b, line, "%s", "no number after 'at time'");
-        if (!b->in_state || t != b->time)
-            return state_begin(b, t, line);
-        return 0;
+        double t;
+        if (number_after(b, s, "at time", line, &t))
+            return b->rc;
+        return state_at(b, t, line);
     }
     if (strstr(s, "nodal point")) {
         *rot = strstr(s, "x-rot") != NULL;
@@ -339,11 +360,7 @@ static int nodout_line(builder *b, const char *s, long line, int *rot)
                                         : "expected node and 12 values");
     if (v[0] != floor(v[0]) || v[0] < 0)
         return fail(b, line, "%s", "the node number is not a whole number");
-    for (int k = 0; k < want - 1; k++)
-        if (put(b, AEMS_TH_GROUP, "NODOUT", (long)v[0], *rot ? rvar[k] : tvar[k], "",
-                v[1 + k], line))
-            return b->rc;
-    return 0;
+    return put_group(b, "NODOUT", (long)v[0], *rot ? rvar : tvar, v + 1, want - 1, line);
 }
 
 /* secforc: line 1 (id, time, forces), line 2 (system, moments), line 3 (centroid, area). */
@@ -361,13 +378,9 @@ static int secforc_line(builder *b, const char *s, long line, int *expect, long 
         if (v[0] != floor(v[0]) || v[0] < 0)
             return fail(b, line, "%s", "the section number is not a whole number");
         *id = (long)v[0];
-        if (!b->in_state || v[1] != b->time)
-            if (state_begin(b, v[1], line))
-                return b->rc;
         static const char *const var[4] = {"FX", "FY", "FZ", "FMAG"};
-        for (int k = 0; k < 4; k++)
-            if (put(b, AEMS_TH_GROUP, "SECFORC", *id, var[k], "", v[2 + k], line))
-                return b->rc;
+        if (state_at(b, v[1], line) || put_group(b, "SECFORC", *id, var, v + 2, 4, line))
+            return b->rc;
         *expect = 1;
         return 0;
     }
@@ -384,10 +397,8 @@ static int secforc_line(builder *b, const char *s, long line, int *expect, long 
                                                 : "expected centroid x, y, z and area");
     static const char *const mvar[4] = {"MX", "MY", "MZ", "MMAG"};
     static const char *const cvar[4] = {"CX", "CY", "CZ", "AREA"};
-    for (int k = 0; k < 4; k++)
-        if (put(b, AEMS_TH_GROUP, "SECFORC", *id, *expect == 1 ? mvar[k] : cvar[k], "", v[k],
-                line))
-            return b->rc;
+    if (put_group(b, "SECFORC", *id, *expect == 1 ? mvar : cvar, v, 4, line))
+        return b->rc;
     *expect = *expect == 1 ? 2 : 0;
     return 0;
 }
@@ -397,13 +408,9 @@ static int rbdout_line(builder *b, const char *s, long line, long *id, int *loca
 {
     const char *m = strstr(s, "r i g i d   b o d y   m o t i o n");
     if (m) {
-        const char *p = strstr(m, "time=");
-        if (!p)
-            return fail(b, line, "%s", "no 'time=' in the state line");
-        char *stop;
-        double t = strtod(p + 5, &stop);
-        if (stop == p + 5)
-            return fail(b, line, "%s", "no number after 'time='");
+        double t;
+        if (number_after(b, m, "time=", line, &t))
+            return b->rc;
         *id = -1;
         return state_begin(b, t, line);
     }

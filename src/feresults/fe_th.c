@@ -227,6 +227,45 @@ static aems_th_column *col_add(colbuf *c)
     return k;
 }
 
+/* One column for each of the n variable codes at r, of `kind` with `id`: a global column is
+ * named by its code (title NULL); a part's or subset's carries `title` and its code names
+ * its variable. A code outside `table` reads PREFIX and the number. -1 when out of memory. */
+static int code_columns(colbuf *cb, const t01 *f, const unsigned char *r, int n,
+                        aems_th_kind kind, long id, const char *title, const char *const *table,
+                        size_t n_table, const char *prefix)
+{
+    for (int k = 0; k < n; k++) {
+        aems_th_column *c = col_add(cb);
+        if (!c)
+            return -1;
+        c->kind = kind;
+        c->id = id;
+        int code = get_i32(f, r + 4 * k);
+        if (title) {
+            snprintf(c->title, sizeof c->title, "%s", title);
+            code_name(c->var, sizeof c->var, table, n_table, code, prefix);
+        } else {
+            code_name(c->title, sizeof c->title, table, n_table, code, prefix);
+        }
+    }
+    return 0;
+}
+
+/* Room in *vals for row number `rows` of m values: the capacity (in rows) doubles from 1024
+ * when full. -1 when out of memory (*vals kept). */
+static int grow_rows(double **vals, size_t *cap, size_t rows, size_t m)
+{
+    if (rows < *cap)
+        return 0;
+    size_t c = *cap ? 2 * *cap : 1024;
+    double *nv = realloc(*vals, c * m * sizeof *nv);
+    if (!nv)
+        return -1;
+    *vals = nv;
+    *cap = c;
+    return 0;
+}
+
 /* Hand the columns and the rows' values over to the table. */
 static void th_take(aems_th *out, colbuf *cb, double **vals, size_t rows, const char *source)
 {
@@ -320,14 +359,9 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
     strcpy(cb.col[0].title, "time");
     if (nglob > 0) {
         T01_REC((size_t)nglob * 4, "global codes");
-        for (int k = 0; k < nglob; k++) {
-            int code = get_i32(&f, r + 4 * k);
-            aems_th_column *c = col_add(&cb);
-            if (!c)
-                goto nomem;
-            c->kind = AEMS_TH_GLOBAL;
-            code_name(c->title, sizeof c->title, global_names, N_GLOBAL_NAMES, code, "GLOBAL");
-        }
+        if (code_columns(&cb, &f, r, nglob, AEMS_TH_GLOBAL, -1, NULL, global_names,
+                         N_GLOBAL_NAMES, "GLOBAL"))
+            goto nomem;
     }
     part_nvar = calloc((size_t)npart + 1, sizeof *part_nvar);
     grp_nelem = calloc((size_t)nthgrp + 1, sizeof *grp_nelem);
@@ -347,16 +381,9 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
         nvar_parts += (size_t)nvar;
         if (nvar > 0) {
             T01_REC((size_t)nvar * 4, "part codes");
-            for (int k = 0; k < nvar; k++) {
-                int code = get_i32(&f, r + 4 * k);
-                aems_th_column *c = col_add(&cb);
-                if (!c)
-                    goto nomem;
-                c->kind = AEMS_TH_PART;
-                c->id = id;
-                snprintf(c->title, sizeof c->title, "%s", title);
-                code_name(c->var, sizeof c->var, part_names, N_PART_NAMES, code, "VAR");
-            }
+            if (code_columns(&cb, &f, r, nvar, AEMS_TH_PART, id, title, part_names, N_PART_NAMES,
+                             "VAR"))
+                goto nomem;
         }
     }
     for (int k = 0; k < nmat + ngeo; k++)
@@ -373,14 +400,8 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
             T01_REC((size_t)npf * 4, "subset parts");
         if (nvar > 0) {
             T01_REC((size_t)nvar * 4, "subset codes");
-            for (int k = 0; k < nvar; k++) {
-                aems_th_column *c = col_add(&cb);
-                if (!c)
-                    goto nomem;
-                c->kind = AEMS_TH_PART;
-                snprintf(c->title, sizeof c->title, "subset");
-                snprintf(c->var, sizeof c->var, "VAR%d", get_i32(&f, r + 4 * k));
-            }
+            if (code_columns(&cb, &f, r, nvar, AEMS_TH_PART, -1, "subset", NULL, 0, "VAR"))
+                goto nomem;
             nvar_subs += (size_t)nvar;
         }
     }
@@ -443,13 +464,8 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
             break;
         if (k < 0 || rn < 4)
             T01_FAIL("malformed time record");
-        if (rows == cap) {
-            cap = cap ? 2 * cap : 1024;
-            double *nv = realloc(vals, cap * m * sizeof *nv);
-            if (!nv)
-                goto nomem;
-            vals = nv;
-        }
+        if (grow_rows(&vals, &cap, rows, m))
+            goto nomem;
         double *row = vals + rows * m;
         row[0] = get_f32(&f, r);
         size_t c = 1;
@@ -608,13 +624,8 @@ int aems_th_read_csv(const char *path, aems_th *out, aems_error *err)
             break;
         if (*p == '\n' || *p == '\r')
             continue;
-        if (rows == cap) {
-            cap = cap ? 2 * cap : 1024;
-            double *nv = realloc(vals, cap * m * sizeof *nv);
-            if (!nv)
-                goto nomem;
-            vals = nv;
-        }
+        if (grow_rows(&vals, &cap, rows, m))
+            goto nomem;
         for (size_t c = 0; c < m; c++) {
             char *stop;
             errno = 0;

@@ -407,9 +407,8 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     char verdict[AEMS_ERROR_MSG_MAX + 32];
     snprintf(verdict, sizeof verdict, "Verdict: %s", r->verdict[0] ? r->verdict : "none");
     set(add(body, "div", verdict), "class", r->verdict_pass ? "verdict pass" : "verdict fail");
-    table(body, &t[RPT_STAGES]);
-    table(body, &t[RPT_INPUTS]);
-    table(body, &t[RPT_SWEEP]);
+    for (int k = RPT_STAGES; k <= RPT_SWEEP; k++)
+        table(body, &t[k]);
     sweep_maps(body, r);
     table(body, &t[RPT_TUNING]);
     table(body, &t[RPT_METRICS]);
@@ -417,12 +416,8 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     table(body, &t[RPT_MEMBERS]);
     if (r->stage[AEMS_STAGE_COLUMNS].state != AEMS_STAGE_DONE)
         missing(body, r, AEMS_STAGE_COLUMNS);
-    table(body, &t[RPT_MATCHING]);
-    table(body, &t[RPT_CRUSH]);
-    table(body, &t[RPT_CRUSH_REGIONS]);
-    table(body, &t[RPT_TUNINGS]);
-    table(body, &t[RPT_MASS]);
-    table(body, &t[RPT_DECKS]);
+    for (int k = RPT_MATCHING; k <= RPT_DECKS; k++) /* the tables after the members' */
+        table(body, &t[k]);
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE) {
         add(body, "h2", "FE decks");
         missing(body, r, AEMS_STAGE_DECKS);
@@ -441,24 +436,32 @@ int rpt_render_page(xmlNodePtr body, const char *title, const char *source, char
     aems_template_vars *v = aems_template_vars_new();
     char *etitle = escape(title), *esrc = escape(source);
     body_ctx bc = {body};
-    char *buf = NULL;
-    size_t n = 0;
-    FILE *fp = NULL;
     if (v && etitle && esrc && !aems_template_set(v, "title", etitle) &&
         !aems_template_set(v, "source", esrc) &&
         !aems_template_set(v, "version", aems_version()) &&
         !aems_template_set_block(v, "style", write_style, NULL) &&
-        !aems_template_set_block(v, "body", write_body, &bc) &&
-        (fp = open_memstream(&buf, &n)) != NULL) {
-        rc = aems_template_render_file(NULL, "report/report.html", v, fp, err);
-        if (fclose(fp) != 0 && rc == AEMS_OK)
-            rc = aems_error_set(err, AEMS_ENOMEM, "report.html: out of memory");
-    } else {
+        !aems_template_set_block(v, "body", write_body, &bc))
+        rc = rpt_render_buffer("report/report.html", v, out, len, err);
+    else
         aems_error_set(err, AEMS_ENOMEM, "report.html: out of memory");
-    }
     xmlFree(etitle);
     xmlFree(esrc);
     aems_template_vars_free(v);
+    return rc;
+}
+
+int rpt_render_buffer(const char *rel, const aems_template_vars *v, char **out, size_t *len,
+                      aems_error *err)
+{
+    const char *page = strrchr(rel, '/') ? strrchr(rel, '/') + 1 : rel;
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *fp = open_memstream(&buf, &n);
+    if (!fp)
+        return aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", page);
+    int rc = aems_template_render_file(NULL, rel, v, fp, err);
+    if (fclose(fp) != 0 && rc == AEMS_OK)
+        rc = aems_error_set(err, AEMS_ENOMEM, "%s: out of memory", page);
     if (rc != AEMS_OK) {
         free(buf);
         return rc;

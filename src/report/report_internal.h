@@ -47,4 +47,10 @@ void aems_report_tables(const aems_pipeline_result *r, rpt_table *t);
 int rpt_render_page(xmlNodePtr body, const char *title, const char *source, char **out,
                     size_t *len, aems_error *err);
 
+/* The embedded template `rel` (e.g. "report/report.md") rendered with v into a malloc'ed
+ * buffer (*out, *len; untouched on failure); out of memory names the page ("report.md"). */
+struct aems_template_vars;
+int rpt_render_buffer(const char *rel, const struct aems_template_vars *v, char **out,
+                      size_t *len, aems_error *err);
+
 #endif

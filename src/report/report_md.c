@@ -89,30 +89,17 @@ int aems_report_markdown(const aems_pipeline_result *r, char **out, size_t *len,
     }
     title[o] = '\0';
     md_ctx c = {t};
-    char *buf = NULL;
-    size_t n = 0;
-    FILE *fp = NULL;
     int rc = AEMS_ENOMEM;
     if (!aems_template_set(v, "title", title) &&
         !aems_template_set(v, "source", r->design.source) &&
         !aems_template_set(v, "version", aems_version()) &&
         !aems_template_set(v, "verdict", r->verdict[0] ? r->verdict : "none") &&
         !aems_template_set(v, "missing", note) &&
-        !aems_template_set_block(v, "tables", write_tables, &c) &&
-        (fp = open_memstream(&buf, &n)) != NULL) {
-        rc = aems_template_render_file(NULL, "report/report.md", v, fp, err);
-        if (fclose(fp) != 0 && rc == AEMS_OK)
-            rc = aems_error_set(err, AEMS_ENOMEM, "report.md: out of memory");
-    } else {
+        !aems_template_set_block(v, "tables", write_tables, &c))
+        rc = rpt_render_buffer("report/report.md", v, out, len, err);
+    else
         aems_error_set(err, AEMS_ENOMEM, "report.md: out of memory");
-    }
     aems_template_vars_free(v);
     free(t);
-    if (rc != AEMS_OK) {
-        free(buf);
-        return rc;
-    }
-    *out = buf;
-    *len = n;
-    return AEMS_OK;
+    return rc;
 }

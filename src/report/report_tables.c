@@ -451,17 +451,15 @@ static void decks(const aems_pipeline_result *r, rpt_table *t)
 
 void aems_report_tables(const aems_pipeline_result *r, rpt_table *t)
 {
+    /* each table's builder, by its index */
+    static void (*const build[RPT_COUNT])(const aems_pipeline_result *, rpt_table *) = {
+        [RPT_STAGES] = stages,          [RPT_INPUTS] = inputs,   [RPT_SWEEP] = sweep,
+        [RPT_TUNING] = tuning,          [RPT_METRICS] = metrics, [RPT_MEMBERS] = members,
+        [RPT_MATCHING] = matching,      [RPT_CRUSH] = crush_members,
+        [RPT_CRUSH_REGIONS] = crush_regions, [RPT_TUNINGS] = tunings, [RPT_MASS] = mass,
+        [RPT_DECKS] = decks,
+    };
     memset(t, 0, sizeof *t * RPT_COUNT);
-    stages(r, &t[RPT_STAGES]);
-    inputs(r, &t[RPT_INPUTS]);
-    sweep(r, &t[RPT_SWEEP]);
-    tuning(r, &t[RPT_TUNING]);
-    metrics(r, &t[RPT_METRICS]);
-    members(r, &t[RPT_MEMBERS]);
-    matching(r, &t[RPT_MATCHING]);
-    crush_members(r, &t[RPT_CRUSH]);
-    crush_regions(r, &t[RPT_CRUSH_REGIONS]);
-    tunings(r, &t[RPT_TUNINGS]);
-    mass(r, &t[RPT_MASS]);
-    decks(r, &t[RPT_DECKS]);
+    for (int k = 0; k < RPT_COUNT; k++)
+        build[k](r, &t[k]);
 }

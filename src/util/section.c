@@ -6,61 +6,47 @@
 #include <string.h>
 
 #include "aems/error.h"
+#include "names.h"
 
 static const char *const SECTION_NAMES[] = {"exact", "thin"};
 static const char *const AXIS_NAMES[] = {"weak", "strong"};
 static const char *const GAUGE_KIND_NAMES[] = {"none", "step", "list"};
 static const char *const GAUGE_ROUND_NAMES[] = {"nearest", "up"};
 
-/* names[v], or "?" outside the table. */
-static const char *name_of(const char *const *names, int n, int v)
-{
-    return v >= 0 && v < n ? names[v] : "?";
-}
-
-/* The index of s in names, or -1. */
-static int index_of(const char *const *names, int n, const char *s)
-{
-    for (int i = 0; s && i < n; i++)
-        if (!strcmp(s, names[i]))
-            return i;
-    return -1;
-}
-
 const char *aems_section_model_name(int model)
 {
-    return name_of(SECTION_NAMES, 2, model);
+    return name_of(SECTION_NAMES, 2, model, "?");
 }
 
 int aems_section_model_parse(const char *s, aems_section_model *out)
 {
-    int i = index_of(SECTION_NAMES, 2, s);
+    int i = name_index(SECTION_NAMES, 2, s);
     return i < 0 ? AEMS_EINVAL : (*out = (aems_section_model)i, AEMS_OK);
 }
 
 const char *aems_axis_name(int axis)
 {
-    return name_of(AXIS_NAMES, 2, axis);
+    return name_of(AXIS_NAMES, 2, axis, "?");
 }
 
 int aems_axis_parse(const char *s, aems_axis *out)
 {
-    int i = index_of(AXIS_NAMES, 2, s);
+    int i = name_index(AXIS_NAMES, 2, s);
     return i < 0 ? AEMS_EINVAL : (*out = (aems_axis)i, AEMS_OK);
 }
 
 const char *aems_gauge_kind_name(int kind)
 {
-    return name_of(GAUGE_KIND_NAMES, 3, kind);
+    return name_of(GAUGE_KIND_NAMES, 3, kind, "?");
 }
 
 const char *aems_gauge_round_name(int round)
 {
-    return name_of(GAUGE_ROUND_NAMES, 2, round);
+    return name_of(GAUGE_ROUND_NAMES, 2, round, "?");
 }
 
 int aems_gauge_round_parse(const char *s, aems_gauge_round *out)
 {
-    int i = index_of(GAUGE_ROUND_NAMES, 2, s);
+    int i = name_index(GAUGE_ROUND_NAMES, 2, s);
     return i < 0 ? AEMS_EINVAL : (*out = (aems_gauge_round)i, AEMS_OK);
 }
