@@ -423,6 +423,35 @@ static void test_value_errors(void **state)
                         "0.75 m");
 }
 
+/* Issue 16: <export><motion> is axial by default, free when asked; another word is an error at
+ * its line naming the element (the schema's enumeration), exit 2 in the CLI. */
+static void test_motion(void **state)
+{
+    (void)state;
+    aems_design d;
+    aems_design_diags g;
+    aems_error e;
+    char *s = variant(NULL, "", "");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    assert_int_equal(d.export_.motion, 0);
+    free(s);
+    s = variant(NULL, "", "  <export><motion>free</motion></export>\n");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    assert_int_equal(d.export_.motion, 1);
+    free(s);
+    s = variant(NULL, "", "  <export><motion>axial</motion></export>\n");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    assert_int_equal(d.export_.motion, 0);
+    free(s);
+    s = variant(NULL, "", "  <export><motion>sideways</motion></export>\n");
+    int line = 1;
+    for (const char *c = s; c < strstr(s, "<export>"); c++)
+        line += *c == '\n';
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_EPARSE);
+    assert_diag(&g, line, "motion");
+    free(s);
+}
+
 /* A DOCTYPE is refused before any entity is read; no file outside is opened. */
 static void test_doctype_and_entities_refused(void **state)
 {
@@ -673,7 +702,7 @@ int main(void)
         cmocka_unit_test(test_validation_example_is_default),
         cmocka_unit_test(test_preliminary_example_sweeps),
         cmocka_unit_test(test_all_errors_at_once),
-        cmocka_unit_test(test_value_errors),
+        cmocka_unit_test(test_value_errors), cmocka_unit_test(test_motion),
         cmocka_unit_test(test_doctype_and_entities_refused),
         cmocka_unit_test(test_malformed_and_wrong_root),
         cmocka_unit_test(test_sweep_without_energy),

@@ -58,7 +58,15 @@ static void test_deck(void **state)
         "*INITIAL CONDITIONS, TYPE=VELOCITY\nALL_NODES, 1, -10000.\n",
         "*SURFACE, TYPE=CYLINDER, NAME=WALL\n", "*RIGID BODY, ANALYTICAL SURFACE=WALL",
         "*DYNAMIC, EXPLICIT\n, 0.2\n", "*CONTACT\n", "*CONTACT PAIR", "*ENERGY OUTPUT\nALLKE",
-        "*END STEP\n"};
+        "*END STEP\n",
+        /* issue 16: rotary inertia of the lumped masses, axial motion, the engine and body
+         * stopped by the wall, its friction as in the LS-DYNA deck, the wall force */
+        "*ELEMENT, TYPE=ROTARYI, ELSET=ENGINE_INERTIA\n", "*ROTARY INERTIA, ELSET=BODY_INERTIA\n",
+        "*BOUNDARY\nENGINE_REF, 2, 6\nBODY_REF, 2, 6\nBUMPER_REF, 2, 6\n",
+        "*SURFACE, TYPE=NODE, NAME=RIGID_BODY_STOPS\nENGINE_REF,\nBODY_REF,\n",
+        "RIGID_BODY_STOPS, WALL\n", "*FRICTION\n0.2\n",
+        "*SURFACE, TYPE=ELEMENT, NAME=VEHICLE_FRONT\nbumper,\nMEMBERS,\n",
+        "*NODE OUTPUT, NSET=WALL_REF\nRF1\n"};
     for (size_t i = 0; i < sizeof kw / sizeof kw[0]; i++)
         if (!strstr(deck, kw[i]))
             fail_msg("deck lacks '%s'", kw[i]);
@@ -103,6 +111,14 @@ static void test_deck(void **state)
     ms = strstr(deck, "*MASS, ELSET=BODY_MASS\n");
     kg += strtod(ms + 23, NULL) * 1e3;
     assert_true(fabs(kg + b.structure_kg - 1025.0) < 1e-6);
+    /* the engine's box inertia in tonne mm^2: 197.588815 kg (0.7^2 + 0.6^2) m^2 / 12 =
+     * 13.99587 kg m^2 = 13995.87 t mm^2; I22 with (0.6^2 + 0.6^2): 11855.33 */
+    ms = strstr(deck, "*ROTARY INERTIA, ELSET=ENGINE_INERTIA\n");
+    assert_non_null(ms);
+    double i11, i22, i33;
+    assert_int_equal(sscanf(ms + 37, "%lf, %lf, %lf", &i11, &i22, &i33), 3);
+    assert_true(fabs(i11 - 13995.8744) < 1e-3 && fabs(i22 - 11855.3289) < 1e-3 &&
+                fabs(i33 - i11) < 1e-9);
     /* determinism */
     char *dir2 = fe_test_tmpdir(), *deck2, *mesh2;
     aems_mesh *m2;

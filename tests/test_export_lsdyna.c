@@ -103,8 +103,8 @@ static void test_every_card(void **state)
         "*CONTROL_HOURGLASS", "*CONTROL_ENERGY", "*CONTROL_CONTACT", "*CONTROL_SHELL", "*DATABASE_GLSTAT",
         "*DATABASE_MATSUM", "*DATABASE_RWFORC", "*DATABASE_NODOUT", "*DATABASE_HISTORY_NODE",
         "*DATABASE_BINARY_D3PLOT", "*PART", "*SECTION_SHELL", "*MAT_PIECEWISE_LINEAR_PLASTICITY",
-        "*MAT_RIGID", "*NODE", "*ELEMENT_SHELL", "*SET_NODE_LIST", "*SET_PART_LIST",
-        "*CONSTRAINED_NODAL_RIGID_BODY", "*CONSTRAINED_EXTRA_NODES_SET", "*ELEMENT_MASS",
+        "*MAT_ELASTIC", "*NODE", "*ELEMENT_SHELL", "*SET_NODE_LIST", "*SET_PART_LIST",
+        "*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA", "*CONSTRAINED_NODAL_RIGID_BODY_SPC",
         "*INITIAL_VELOCITY", "*RIGIDWALL_PLANAR_ID", "*CONTACT_AUTOMATIC_SINGLE_SURFACE_ID",
         "*DATABASE_SECFORC", "*DATABASE_RBDOUT", "*DATABASE_RCFORC",
         "*DATABASE_CROSS_SECTION_PLANE_ID", "*END"};
@@ -126,8 +126,15 @@ static void test_every_card(void **state)
     assert_true(fnum(l, 10, 10) == 1.0); /* RWPNAL: rigid-body nodes meet the wall */
     l = data_line(f->deck, "*INITIAL_VELOCITY", 0, 1);
     assert_true(fnum(l, 0, 10) == -10.0); /* 10 m/s = 10 mm/ms towards the wall */
+    l = data_line(f->deck, "*RIGIDWALL_PLANAR_ID", 0, 1);
+    assert_true(fnum(l, 0, 10) == 6); /* the WALL node set */
     l = data_line(f->deck, "*RIGIDWALL_PLANAR_ID", 0, 2);
     assert_true(fnum(l, 0, 10) == 0 && fnum(l, 30, 10) == 1.0); /* x = 0, normal +x */
+    assert_true(fnum(l, 60, 10) == 0.2); /* FRIC, as the Abaqus deck's wall friction */
+    /* no *MAT_RIGID, *CONSTRAINED_EXTRA_NODES or *ELEMENT_MASS any more */
+    assert_null(strstr(f->deck, "*MAT_RIGID"));
+    assert_null(strstr(f->deck, "*CONSTRAINED_EXTRA_NODES"));
+    assert_null(strstr(f->deck, "*ELEMENT_MASS"));
     l = data_line(f->deck, "*MAT_PIECEWISE_LINEAR_PLASTICITY", 0, 0);
     assert_true(fabs(fnum(l, 10, 10) - 7.85e-6) < 1e-15);
     assert_true(fnum(l, 20, 10) == 210.0 && fnum(l, 30, 10) == 0.3 && fnum(l, 40, 10) == 0.18);
@@ -135,13 +142,13 @@ static void test_every_card(void **state)
     assert_true(fnum(l, 0, 10) == aems_mesh_ref_node(f->m, AEMS_REF_ENGINE, NULL));
     assert_true(fnum(l, 10, 10) == aems_mesh_ref_node(f->m, AEMS_REF_BODY, NULL));
     /* the bumper reference node is the third history node (aems fe reads the bumper's travel
-     * from it) and belongs to the bumper rigid body (BUMPER_TIE, the 4th node set): no
-     * orphan node */
+     * from it) and the main node (PNODE) of the bumper's nodal rigid body (set 4): no orphan
+     * node */
     long bump = aems_mesh_ref_node(f->m, AEMS_REF_BUMPER, NULL);
     assert_true(bump > 0);
     assert_true(fnum(l, 20, 10) == bump);
-    l = data_line(f->deck, "*SET_NODE_LIST", 3, 1);
-    assert_true(fnum(l, 0, 10) == bump);
+    l = data_line(f->deck, "*CONSTRAINED_NODAL_RIGID_BODY_SPC", 0, 0);
+    assert_true(fnum(l, 0, 10) == 8 && fnum(l, 20, 10) == 4 && fnum(l, 30, 10) == bump);
     /* the aems version in the header */
     assert_non_null(strstr(f->deck, "$ aems " AEMS_VERSION_STRING " -- LS-DYNA"));
 }
@@ -202,8 +209,26 @@ static void test_parts_sections(void **state)
     }
 }
 
+/* The node ids of the n-th *SET_NODE_LIST (a 0-terminated array to free). */
+static long *set_nodes(const char *deck, int nth)
+{
+    const char *l = data_line(deck, "*SET_NODE_LIST", nth, 1);
+    size_t n = 0, cap = 64;
+    long *v = malloc(cap * sizeof *v);
+    for (; *l != '*'; l = strchr(l, '\n') + 1)
+        for (int c = 0; c + 10 <= line_len(l); c += 10) {
+            if (n + 2 > cap)
+                v = realloc(v, (cap *= 2) * sizeof *v);
+            v[n++] = (long)fnum(l, c, 10);
+        }
+    v[n] = 0;
+    return v;
+}
+
 /* *NODE I8,3E16 and *ELEMENT_SHELL I8 read by column against the mesh; then the mass of
- * the deck: shells (area from the deck's nodes x t x rho) + *ELEMENT_MASS = m1 + m2. */
+ * the deck as a solver counts it: every node's lumped shell mass (a quarter of each shell,
+ * area from the deck's nodes x t x rho), less that of the engine and body rigid bodies'
+ * nodes (sets 2 and 3), whose mass properties are given, plus their TM = m1 + m2. */
 static void test_mesh_and_mass(void **state)
 {
     fixture *f = *state;
@@ -221,7 +246,7 @@ static void test_mesh_and_mass(void **state)
         }
     }
     assert_true(*l == '*');
-    double thick[16] = {0}, shells_kg = 0;
+    double thick[16] = {0}, shells_kg = 0, *node_kg = calloc((size_t)nn + 1, sizeof *node_kg);
     for (size_t i = 0; i < aems_mesh_part_count(f->m); i++)
         thick[i + 1] = aems_mesh_part_get(f->m, i)->thickness_m * 1e3;
     l = data_line(f->deck, "*ELEMENT_SHELL", 0, 0);
@@ -237,16 +262,24 @@ static void test_mesh_and_mass(void **state)
             d1[c] = xyz[n[2]][c] - xyz[n[0]][c], d2[c] = xyz[n[3]][c] - xyz[n[1]][c];
         double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
                cz = d1[0] * d2[1] - d1[1] * d2[0];
-        shells_kg += 0.5 * sqrt(cx * cx + cy * cy + cz * cz) * thick[pid] * 7.85e-6;
+        double kg = 0.5 * sqrt(cx * cx + cy * cy + cz * cz) * thick[pid] * 7.85e-6;
+        shells_kg += kg;
+        for (int c = 0; c < 4; c++)
+            node_kg[n[c]] += kg / 4;
     }
-    l = data_line(f->deck, "*ELEMENT_MASS", 0, 0);
-    double lumped = 0;
-    for (int k = 0; k < 2; k++, l = strchr(l, '\n') + 1) {
-        assert_true(fnum(l, 0, 8) == ne + 1 + k);
-        lumped += fnum(l, 16, 16);
+    double held = 0, tm = 0;
+    for (int s = 1; s <= 2; s++) { /* ENGINE, BODY: TM on the s-th inertia card */
+        long *ids = set_nodes(f->deck, s);
+        for (long *q = ids; *q; q++)
+            held += node_kg[*q];
+        free(ids);
+        tm += fnum(data_line(f->deck, "*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA", s - 1, 2), 30,
+                   10);
     }
-    if (!(fabs(shells_kg + lumped - 1025.0) < 1e-6))
-        fail_msg("deck mass %.9g + %.9g != 1025 kg", shells_kg, lumped);
+    /* TM is written in 10 columns (8 significant digits here) */
+    if (!(fabs(shells_kg - held + tm - 1025.0) < 1e-4))
+        fail_msg("deck mass %.9g - %.9g + %.9g != 1025 kg", shells_kg, held, tm);
+    free(node_kg);
     free(xyz);
 }
 
@@ -264,14 +297,14 @@ static void test_set_ids(void **state)
         ids[n++] = (long)fnum(l, 0, 10);
     }
     ids[n++] = (long)fnum(data_line(f->deck, "*SET_PART_LIST", 0, 0), 0, 10);
-    assert_int_equal(n, 5);
+    assert_int_equal(n, 6);
     for (int i = 0; i < n; i++)
         for (int j = 0; j < i; j++)
             assert_true(ids[i] != ids[j]);
+    /* the ENGINE set: the rings alone (the CG node is the rigid body's PNODE) */
     const aems_mesh_part *k2p = aems_mesh_part_get(f->m, 0);
     const char *l = data_line(f->deck, "*SET_NODE_LIST", 1, 1);
-    assert_true(fnum(l, 0, 10) == aems_mesh_ref_node(f->m, AEMS_REF_ENGINE, NULL));
-    assert_true(fnum(l, 10, 10) == aems_mesh_ring_node(f->m, k2p, k2p->n_rows, 0));
+    assert_true(fnum(l, 0, 10) == aems_mesh_ring_node(f->m, k2p, k2p->n_rows, 0));
 }
 
 /* Issue 16 item 1: one cross section per member part (CSID = part id, its own part set,
@@ -421,8 +454,8 @@ static void test_column_grid(void **state)
     assert_true(checked > 1000);
 }
 
-/* Mirrored layout: the ENGINE set holds the CG node and the eight engine-mount rings (two
- * per tube instance: the region-2 member's rear ring, the region-1 member's front ring). */
+/* Mirrored layout: the ENGINE set holds the eight engine-mount rings (two per tube
+ * instance: the region-2 member's rear ring, the region-1 member's front ring). */
 static void test_mirrored_sets(void **state)
 {
     fixture *f = *state;
@@ -435,8 +468,120 @@ static void test_mirrored_sets(void **state)
     long n = 0;
     for (; *l != '*'; l = strchr(l, '\n') + 1)
         n += line_len(l) / 10;
-    assert_int_equal(n, 1 + 8 * aems_mesh_part_get(m, 0)->n_circ);
+    assert_int_equal(n, 8 * aems_mesh_part_get(m, 0)->n_circ);
     assert_non_null(strstr(deck, "k2p_left (member k2p, region 2"));
+    free(deck);
+    aems_mesh_free(m);
+}
+
+/* Issue 16: the engine and body as *CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA (axial, the
+ * default) with PNODE = the CG node, CMO 1 / CON1 5 / CON2 7 (x translation free), the centre
+ * at the CG node, TM = the lumped mass + the tied nodes' shell share, IXX = the box's
+ * m (by^2 + bz^2)/12 (hand: engine 197.5888 kg x (0.7^2 + 0.6^2)/12 = 13.99588 kg m^2 =
+ * 1.399588e7 kg mm^2) + the tied nodes as point masses (recomputed here from the deck's
+ * shells), VTX = -V0; the wall's node set: no node of a rigid body, their three main nodes;
+ * --motion free: _INERTIA without the SPC card and the bumper's plain nodal rigid body. */
+static void test_rigid_bodies(void **state)
+{
+    fixture *f = *state;
+    long nn = aems_mesh_node_count(f->m);
+    double(*xyz)[3] = malloc(sizeof *xyz * (size_t)(nn + 1)), *node_kg = calloc((size_t)nn + 1,
+                                                                                 sizeof *node_kg);
+    for (long k = 1; k <= nn; k++)
+        aems_mesh_node_xyz(f->m, k, xyz[k]);
+    for (size_t i = 0; i < aems_mesh_part_count(f->m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(f->m, i);
+        for (long k = 0; k < p->elem_count; k++) {
+            long id, n[4];
+            aems_mesh_part_element(f->m, p, k, &id, n);
+            double d1[3], d2[3];
+            for (int c = 0; c < 3; c++)
+                d1[c] = xyz[n[2]][c] - xyz[n[0]][c], d2[c] = xyz[n[3]][c] - xyz[n[1]][c];
+            double cx = d1[1] * d2[2] - d1[2] * d2[1], cy = d1[2] * d2[0] - d1[0] * d2[2],
+                   cz = d1[0] * d2[1] - d1[1] * d2[0];
+            double kg = 0.5 * sqrt(cx * cx + cy * cy + cz * cz) * p->thickness_m * 7850;
+            for (int c = 0; c < 4; c++)
+                node_kg[n[c]] += kg / 4;
+        }
+    }
+    static const double box_kg_m2[2] = {197.5888 * (0.49 + 0.36) / 12, 0};
+    for (int b = 0; b < 2; b++) {
+        const char *kw = "*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA";
+        long ref = aems_mesh_ref_node(f->m, b ? AEMS_REF_BODY : AEMS_REF_ENGINE, NULL);
+        const char *l = data_line(f->deck, kw, b, 0);
+        assert_true(fnum(l, 0, 10) == 6 + b && fnum(l, 20, 10) == 2 + b && fnum(l, 30, 10) == ref);
+        l = data_line(f->deck, kw, b, 1);
+        assert_true(fnum(l, 0, 10) == 1.0 && fnum(l, 10, 10) == 5 && fnum(l, 20, 10) == 7);
+        l = data_line(f->deck, kw, b, 2);
+        for (int c = 0; c < 3; c++)
+            assert_true(fabs(fnum(l, 10 * c, 10) - xyz[ref][c] * 1e3) < 1e-6);
+        assert_true(fnum(l, 40, 10) == 0 && fnum(l, 50, 10) == 0); /* IRCS, NODEID */
+        long *ids = set_nodes(f->deck, 1 + b);
+        double tied = 0, ixx = 0, iyy = 0;
+        for (long *q = ids; *q; q++) {
+            double dy = xyz[*q][1] - xyz[ref][1], dz = xyz[*q][2] - xyz[ref][2],
+                   dx = xyz[*q][0] - xyz[ref][0];
+            tied += node_kg[*q];
+            ixx += node_kg[*q] * (dy * dy + dz * dz);
+            iyy += node_kg[*q] * (dx * dx + dz * dz);
+        }
+        free(ids);
+        double tm = fnum(l, 30, 10);
+        l = data_line(f->deck, kw, b, 3);
+        if (b == 0) {
+            if (!(fabs(tm - (197.588815 + tied)) < 1e-4))
+                fail_msg("engine TM %.9g, want 197.588815 + %.9g", tm, tied);
+            if (!(fabs(fnum(l, 0, 10) - (box_kg_m2[0] + ixx) * 1e6) < 1.0))
+                fail_msg("engine IXX %.9g kg mm^2, want (%.9g + %.9g) 1e6", fnum(l, 0, 10),
+                         box_kg_m2[0], ixx);
+        } else { /* body 816.4798 kg, 3.0 x 1.7 x 1.3 m: Iyy = m (9 + 1.69)/12 */
+            double want = (816.4797931 * 10.69 / 12 + iyy) * 1e6;
+            if (!(fabs(fnum(l, 30, 10) - want) < 1e-3 * want))
+                fail_msg("body IYY %.9g kg mm^2, want %.9g", fnum(l, 30, 10), want);
+        }
+        l = data_line(f->deck, kw, b, 4);
+        assert_true(fnum(l, 0, 10) == -10.0 && fnum(l, 30, 10) == 0.0);
+    }
+    /* the wall's set: the members' nodes outside the ENGINE, BODY, BUMPER sets + the 3 main
+     * nodes */
+    long *wall = set_nodes(f->deck, 4);
+    char *in_rb = calloc((size_t)nn + 1, 1);
+    for (int s = 1; s <= 3; s++) {
+        long *ids = set_nodes(f->deck, s);
+        for (long *q = ids; *q; q++)
+            in_rb[*q] = 1;
+        free(ids);
+    }
+    long n_wall = 0, n_ref = 0;
+    for (long *q = wall; *q; q++, n_wall++) {
+        assert_false(in_rb[*q]);
+        n_ref += *q > aems_mesh_shell_node_count(f->m);
+    }
+    long n_rb = 0;
+    for (long k = 1; k <= aems_mesh_shell_node_count(f->m); k++)
+        n_rb += in_rb[k];
+    assert_int_equal(n_ref, 3);
+    assert_int_equal(n_wall, aems_mesh_shell_node_count(f->m) - n_rb + 3);
+    free(wall);
+    free(in_rb);
+    free(node_kg);
+    free(xyz);
+    /* free motion */
+    aems_fe_input in = *aems_mesh_input(f->m);
+    in.motion = AEMS_FE_MOTION_FREE;
+    aems_layout lay;
+    assert_int_equal(aems_layout_builtin("front-half", &lay, NULL), AEMS_OK);
+    aems_mesh *m = NULL;
+    assert_int_equal(aems_mesh_build(&in, &lay, &m, NULL), AEMS_OK);
+    char path[600];
+    snprintf(path, sizeof path, "%s/free.k", f->dir);
+    assert_int_equal(aems_export_lsdyna(m, path, NULL, NULL), AEMS_OK);
+    char *deck = fe_test_slurp(path, NULL);
+    assert_null(strstr(deck, "_SPC"));
+    const char *l = data_line(deck, "*CONSTRAINED_NODAL_RIGID_BODY_INERTIA", 0, 1);
+    assert_non_null(l);
+    assert_true(fabs(fnum(l, 0, 10) - 751.0) < 1e-9); /* XC right after card 1 */
+    assert_non_null(data_line(deck, "*CONSTRAINED_NODAL_RIGID_BODY", 0, 0));
     free(deck);
     aems_mesh_free(m);
 }
@@ -449,6 +594,7 @@ int main(void)
         cmocka_unit_test(test_deterministic), cmocka_unit_test(test_golden),
         cmocka_unit_test(test_column_grid),   cmocka_unit_test(test_mirrored_sets),
         cmocka_unit_test(test_history_interval), cmocka_unit_test(test_crash_outputs),
+        cmocka_unit_test(test_rigid_bodies),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -124,6 +124,9 @@ typedef struct aems_design_export {
     /* --- additive fields (issue 14) --- */
     char templates_dir[AEMS_DESIGN_TEXT_MAX]; /* deck templates ("": the embedded ones;
                                     * `aems run --templates DIR`) */
+    /* --- additive field (issue 16) --- */
+    int motion;                    /* aems_fe_motion of aems/mesh.h: <motion>axial|free</motion>,
+                                    * 0 axial (default), 1 free */
 } aems_design_export;
 
 typedef struct aems_design_output {

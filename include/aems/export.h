@@ -32,6 +32,10 @@ extern "C" {
  * 10 kHz, what a CFC 60 channel wants whatever t_end). */
 #define AEMS_FE_HISTORY_DT_MAX_S 1e-4
 
+/* Coulomb friction between the vehicle and the rigid wall, the same in the LS-DYNA and Abaqus
+ * decks (issue 16: it was 0 in one, 0.2 in the other); also the members' self-contact. */
+#define AEMS_FE_WALL_FRICTION 0.2
+
 typedef struct aems_export_options {
     const char *templates_dir; /* NULL: the templates embedded in the library */
 } aems_export_options;

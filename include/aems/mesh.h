@@ -67,6 +67,27 @@ typedef struct aems_fe_material {
     double rate_d_per_s, rate_q;
 } aems_fe_material;
 
+/* How the engine and body rigid bodies may move (issue 16 item 1; design file
+ * <export><motion>): AXIAL holds them (and the bumper) to x translation, the LMS's own 1-D
+ * assumption and the default (0, so a zeroed input is axial); FREE lets them pitch, yaw and
+ * move sideways (the real car). */
+typedef enum aems_fe_motion {
+    AEMS_FE_MOTION_AXIAL = 0,
+    AEMS_FE_MOTION_FREE = 1
+} aems_fe_motion;
+
+/* Assumed extent (x, y, z) of the engine and of the body (payload) lumped masses, each taken
+ * as a uniform box centred on its CG node: the rotational inertia of the rigid bodies, which
+ * the LMS does not have (docs/fe-model.md "Rigid bodies"). A 4-cylinder engine block with its
+ * gearbox about 0.6 x 0.7 x 0.6 m; the body behind the front structure about 3.0 x 1.7 x
+ * 1.3 m (a compact car's cabin and rear). */
+#define AEMS_FE_ENGINE_BOX_X_M 0.6
+#define AEMS_FE_ENGINE_BOX_Y_M 0.7
+#define AEMS_FE_ENGINE_BOX_Z_M 0.6
+#define AEMS_FE_BODY_BOX_X_M 3.0
+#define AEMS_FE_BODY_BOX_Y_M 1.7
+#define AEMS_FE_BODY_BOX_Z_M 1.3
+
 /* Everything the FE model needs besides the layout. */
 typedef struct aems_fe_input {
     char title[AEMS_FE_TITLE_MAX];
@@ -80,6 +101,7 @@ typedef struct aems_fe_input {
     double gap_m;             /* distance of the front (bumper plane) from the wall x = 0 */
     double t_end_s;           /* termination time of the crash run */
     aems_unit_system units;
+    aems_fe_motion motion;    /* AXIAL (default) or FREE */
 } aems_fe_input;
 
 /* Check every field (finite, positive sizes, 2t < min(b, h), regions, unique names,
@@ -204,6 +226,28 @@ typedef struct aems_fe_mass_balance {
  * is heavier than its LMS mass), naming the mass and the excess. */
 int aems_fe_mass_balance_compute(const aems_mesh *m, aems_fe_mass_balance *out,
                                  aems_error *err);
+
+/* Mass properties of the engine or the body rigid body (fe_model.c), for the decks' rigid
+ * bodies with inertia (LS-DYNA *CONSTRAINED_NODAL_RIGID_BODY_INERTIA, Abaqus *MASS + *ROTARY
+ * INERTIA). The lumped mass is that of the mass balance; the tied rings' nodes carry a quarter
+ * of each shell next to them (the solvers' lumped shell mass), which a rigid body with given
+ * mass properties no longer counts, so tm_kg = lumped + tied. The inertia is about the CG node
+ * in global axes: the lumped mass as a uniform box of box_m (AEMS_FE_*_BOX_*) plus the tied
+ * nodes as point masses. */
+typedef struct aems_fe_rigid_body {
+    long ref_node;                /* the CG node */
+    double xyz_m[3];              /* its position */
+    double lumped_kg;             /* the mass balance's lumped mass */
+    double tied_kg;               /* the tied rings' nodal share of the shell mass */
+    double tm_kg;                 /* lumped + tied: the rigid body's whole mass */
+    double box_m[3];              /* the assumed extent of the lumped mass */
+    double box_inertia_kg_m2[3];  /* Ixx, Iyy, Izz of the lumped mass alone: m (b^2 + c^2)/12 */
+    double inertia_kg_m2[6];      /* IXX IXY IXZ IYY IYZ IZZ about the CG node (box + tied) */
+} aems_fe_rigid_body;
+
+/* The engine (AEMS_REF_ENGINE) or body (AEMS_REF_BODY) rigid body of a mesh. */
+int aems_fe_rigid_body_compute(const aems_mesh *m, aems_ref_node which, aems_fe_rigid_body *out,
+                               aems_error *err);
 
 #ifdef __cplusplus
 }

@@ -943,6 +943,18 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
         e->element_size_m = NAN;
     }
     get_qty(L, ex, "wall-gap", AEMS_DIM_LENGTH, R_NONNEG, &e->wall_gap_m);
+    xmlNodePtr mo = child(ex, "motion"); /* issue 16: how the decks' rigid bodies may move */
+    if (mo && !is_bad(L, mo)) {
+        char t[16];
+        text_of(L, mo, t, sizeof t);
+        if (!strcmp(t, "axial"))
+            e->motion = 0;
+        else if (!strcmp(t, "free"))
+            e->motion = 1;
+        else
+            diag_el(L, mo, "element 'motion': '%s' is neither axial (the engine and body held to "
+                    "x motion, the LMS's assumption) nor free", t);
+    }
 }
 
 /* <crush>: the crush check in the verdict, its tolerance, the rate law (issue 13). */

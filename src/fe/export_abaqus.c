@@ -279,23 +279,60 @@ static int blk_rigid(FILE *f, void *user, aems_error *err)
     return flush_blk(a, "the rigid bodies", err);
 }
 
+/* The lumped masses on the CG nodes: *MASS, and *ROTARY INERTIA (element ROTARYI) with the
+ * box inertia of the lumped mass (aems_fe_rigid_body_compute; Abaqus adds the tied nodes'
+ * own mass and inertia to the rigid body itself). Line: I11, I22, I33, I12, I13, I23. CalculiX
+ * 2.20 does not read *ROTARY INERTIA (measured: "card image cannot be interpreted"), so the
+ * CalculiX decks keep *MASS alone; this deck is for Abaqus/Explicit. */
+static void mass_and_inertia(abq *a, const char *name, long eid, aems_ref_node which)
+{
+    char line[200];
+    aems_fe_rigid_body rb;
+    aems_error e;
+    if (aems_fe_rigid_body_compute(a->m, which, &rb, &e))
+        memset(&rb, 0, sizeof rb); /* the balance was checked before: cannot fail here */
+    snprintf(line, sizeof line, "*ELEMENT, TYPE=MASS, ELSET=%s_MASS\n%ld, %ld\n*MASS, ELSET=%s_MASS\n",
+             name, eid, rb.ref_node, name);
+    fe_out_str(a->o, line);
+    putg(a, rb.lumped_kg * a->u.mass);
+    snprintf(line, sizeof line, ",\n*ELEMENT, TYPE=ROTARYI, ELSET=%s_INERTIA\n%ld, %ld\n"
+             "*ROTARY INERTIA, ELSET=%s_INERTIA\n", name, eid + 2, rb.ref_node, name);
+    fe_out_str(a->o, line);
+    double I = a->u.mass * a->u.length * a->u.length;
+    for (int k = 0; k < 3; k++) {
+        putg(a, rb.box_inertia_kg_m2[k] * I);
+        fe_out_str(a->o, ", ");
+    }
+    fe_out_str(a->o, "0., 0., 0.\n");
+}
+
 static int blk_masses(FILE *f, void *user, aems_error *err)
 {
     abq *a = user;
     fe_out_init(a->o, f);
-    char line[200];
     long e0 = aems_mesh_element_count(a->m);
-    snprintf(line, sizeof line, "** Lumped masses (see the mass balance).\n"
-             "*ELEMENT, TYPE=MASS, ELSET=ENGINE_MASS\n%ld, %ld\n*MASS, ELSET=ENGINE_MASS\n",
-             e0 + 1, aems_mesh_ref_node(a->m, AEMS_REF_ENGINE, NULL));
-    fe_out_str(a->o, line);
-    putg(a, a->mb.engine_lumped_kg * a->u.mass);
-    snprintf(line, sizeof line, ",\n*ELEMENT, TYPE=MASS, ELSET=BODY_MASS\n%ld, %ld\n"
-             "*MASS, ELSET=BODY_MASS\n", e0 + 2, aems_mesh_ref_node(a->m, AEMS_REF_BODY, NULL));
-    fe_out_str(a->o, line);
-    putg(a, a->mb.body_lumped_kg * a->u.mass);
-    fe_out_str(a->o, ",\n");
+    fe_out_str(a->o, "** Lumped masses (see the mass balance) with the rotary inertia of a box "
+                     "(docs/fe-model.md).\n");
+    mass_and_inertia(a, "ENGINE", e0 + 1, AEMS_REF_ENGINE);
+    mass_and_inertia(a, "BODY", e0 + 2, AEMS_REF_BODY);
     return flush_blk(a, "the masses", err);
+}
+
+/* Axial motion (the default): the engine, body and bumper reference nodes held to x
+ * translation (degrees of freedom 2 to 6), as the LS-DYNA deck's _SPC rigid bodies. */
+static int blk_motion(FILE *f, void *user, aems_error *err)
+{
+    abq *a = user;
+    fe_out_init(a->o, f);
+    if (a->in->motion == AEMS_FE_MOTION_AXIAL) {
+        fe_out_str(a->o, "** Axial motion (the LMS's assumption): the rigid bodies move along x "
+                         "only.\n*BOUNDARY\nENGINE_REF, 2, 6\nBODY_REF, 2, 6\n");
+        if (aems_mesh_ref_node(a->m, AEMS_REF_BUMPER, NULL))
+            fe_out_str(a->o, "BUMPER_REF, 2, 6\n");
+    } else {
+        fe_out_str(a->o, "** Free motion: the rigid bodies may pitch, yaw and move sideways.\n");
+    }
+    return flush_blk(a, "the motion", err);
 }
 
 static int setg(aems_template_vars *v, const char *name, double x)
@@ -345,7 +382,9 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     rc |= setg(v, "dt_history", fmin(a.in->t_end_s / 1000, AEMS_FE_HISTORY_DT_MAX_S) * a.u.time);
     rc |= aems_template_set(v, "aems_version", aems_version());
     rc |= setg(v, "dt_plot", a.in->t_end_s * a.u.time / 50);
-    rc |= aems_template_set(v, "front_elset", has_bumper ? "bumper" : "MEMBERS");
+    rc |= aems_template_set(v, "front_elset", has_bumper ? "bumper,\nMEMBERS," : "MEMBERS,");
+    rc |= setg(v, "wall_friction", AEMS_FE_WALL_FRICTION);
+    rc |= aems_template_set_block(v, "motion", blk_motion, &a);
     rc |= aems_template_set_block(v, "mass_balance", blk_mass_balance, &a);
     rc |= aems_template_set_block(v, "materials", blk_materials, &a);
     rc |= aems_template_set_block(v, "sections", blk_sections, &a);

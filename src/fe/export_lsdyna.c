@@ -1,6 +1,6 @@
 /* export_lsdyna.c — the LS-DYNA keyword deck (.k) of the FE model, also read by OpenRadioss'
  * Starter (docs/fe-model.md). Fixed-width fields: 10 characters for most cards, *NODE as
- * I8,3E16 and *ELEMENT_SHELL / *ELEMENT_MASS with I8 ids. The mesher keeps every id below
+ * I8,3E16 and *ELEMENT_SHELL with I8 ids. The mesher keeps every id below
  * 10^8 so that I8 always fits; coordinates are fixed point with the decimals that fit E16,
  * so no value needs the long format.
  * Control cards and output requests come from templates/lsdyna/main.k. */
@@ -28,9 +28,11 @@ typedef struct dyna {
     int iw, rw, dec;         /* id width 8, coordinate width 16, decimals that fit */
     long pid_engine, pid_body, pid_bumper;
     long set_all, set_engine, set_body, set_bumper, set_members;
+    long set_wall;           /* the rigid wall's nodes */
+    long rb_bumper;          /* id of the bumper's nodal rigid body */
+    aems_fe_rigid_body rb_engine, rb_body;
     long set_section0;       /* + part id: the part set of a member's cross section */
     long mid_steel, mid_rigid;
-    long eid_mass_engine, eid_mass_body;
 } dyna;
 
 static void fi(dyna *d, long v, int w)
@@ -83,7 +85,7 @@ static int blk_mass_balance(FILE *f, void *user, aems_error *err)
     return done(d, "the mass balance", err);
 }
 
-/* *MAT_PIECEWISE_LINEAR_PLASTICITY for the members, *MAT_RIGID for the bumper. */
+/* *MAT_PIECEWISE_LINEAR_PLASTICITY for the members, *MAT_ELASTIC for the bumper plate. */
 static int blk_materials(FILE *f, void *user, aems_error *err)
 {
     dyna *d = user;
@@ -114,19 +116,16 @@ static int blk_materials(FILE *f, void *user, aems_error *err)
         fr(d, k < mat->n_curve ? mat->curve_sig_Pa[k] * d->u.stress : 0.0, W);
     nl(d);
     if (d->pid_bumper) {
-        str(d, "*MAT_RIGID\n"
-               "$#     mid        ro         e        pr         n    couple         m     alias\n");
+        /* the bumper plate's shells: elastic steel, every node held by the bumper's nodal
+         * rigid body (blk_constraints), so the material only sets their mass and time step;
+         * *MAT_ELASTIC is LAW1 in OpenRadioss (NIP 1 in its section: no warning 1084) */
+        str(d, "*MAT_ELASTIC\n"
+               "$#     mid        ro         e        pr        da        db  not used\n");
         fi(d, d->mid_rigid, W);
         fr(d, mat->density_kg_m3 * d->u.density, W);
         fr(d, mat->e_Pa * d->u.stress, W);
         fr(d, mat->nu, W);
-        nl(d);
-        str(d, "$#     cmo      con1      con2\n");
-        fr(d, 0.0, W), fi(d, 0, W), fi(d, 0, W);
-        nl(d);
-        str(d, "$#lco or a1        a2        a3        v1        v2        v3\n");
-        for (int k = 0; k < 6; k++)
-            fr(d, 0.0, W);
+        fr(d, 0.0, W), fr(d, 0.0, W), fi(d, 0, W);
         nl(d);
     }
     return done(d, "the materials", err);
@@ -280,31 +279,61 @@ static void tie_rings(dyna *d, idlist *l, aems_ref_node which)
     }
 }
 
+/* Is shell node `id` held by a rigid body: a node of a tied ring (engine, body or bumper) or of
+ * the bumper plate? Such nodes are secondary nodes of the rigid bodies, which OpenRadioss
+ * removes from a rigid wall (Starter warning 446 in the shared run: 458 nodes removed, so the
+ * bumper never met the wall); the wall takes the rigid bodies' main nodes instead. */
+static int held_by_rigid_body(const dyna *d, const aems_mesh_part *p, long k)
+{
+    if (p->kind != AEMS_PART_MEMBER)
+        return 1;
+    int first_ring = aems_mesh_ring_node(d->m, p, 0, 0) < p->node_first ? 1 : 0;
+    int ring = (int)(k / p->n_circ) + first_ring;
+    for (int r = 0; r < AEMS_REF_COUNT; r++)
+        if (aems_mesh_tie_ring(d->m, p, (aems_ref_node)r) == ring)
+            return 1;
+    return 0;
+}
+
 static int blk_sets(FILE *f, void *user, aems_error *err)
 {
     dyna *d = user;
     fe_out_init(d->o, f);
     idlist l = {{0}, 0};
-    set_header(d, "*SET_NODE_LIST", d->set_all, "ALL_NODES: every node (initial velocity, wall)");
+    set_header(d, "*SET_NODE_LIST", d->set_all, "ALL_NODES: every node (initial velocity)");
     for (long id = 1; id <= aems_mesh_node_count(d->m); id++)
         list_add(d, &l, id);
     list_end(d, &l);
-    set_header(d, "*SET_NODE_LIST", d->set_engine,
-               "ENGINE: engine CG node + rings at the engine mount");
-    list_add(d, &l, aems_mesh_ref_node(d->m, AEMS_REF_ENGINE, NULL));
+    /* the rigid bodies' secondary nodes; their main node (PNODE) is the CG / reference node */
+    set_header(d, "*SET_NODE_LIST", d->set_engine, "ENGINE: rings at the engine mount");
     tie_rings(d, &l, AEMS_REF_ENGINE);
     list_end(d, &l);
-    set_header(d, "*SET_NODE_LIST", d->set_body, "BODY: body CG node + rear rings");
-    list_add(d, &l, aems_mesh_ref_node(d->m, AEMS_REF_BODY, NULL));
+    set_header(d, "*SET_NODE_LIST", d->set_body, "BODY: rear rings");
     tie_rings(d, &l, AEMS_REF_BODY);
     list_end(d, &l);
     if (d->pid_bumper) {
         set_header(d, "*SET_NODE_LIST", d->set_bumper,
-                   "BUMPER_TIE: bumper reference node + front rings of the tubes");
-        list_add(d, &l, aems_mesh_ref_node(d->m, AEMS_REF_BUMPER, NULL));
+                   "BUMPER: the bumper plate's nodes + front rings of the tubes");
+        const aems_mesh_part *b = aems_mesh_part_get(d->m, aems_mesh_part_count(d->m) - 1);
+        for (long k = 0; k < b->node_count; k++)
+            list_add(d, &l, b->node_first + k);
         tie_rings(d, &l, AEMS_REF_BUMPER);
         list_end(d, &l);
     }
+    set_header(d, "*SET_NODE_LIST", d->set_wall,
+               "WALL: the members' nodes outside the rigid bodies + the rigid bodies' main nodes");
+    for (size_t i = 0; i < aems_mesh_part_count(d->m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(d->m, i);
+        for (long k = 0; k < p->node_count; k++)
+            if (!held_by_rigid_body(d, p, k))
+                list_add(d, &l, p->node_first + k);
+    }
+    for (int r = 0; r < AEMS_REF_COUNT; r++) {
+        long id = aems_mesh_ref_node(d->m, (aems_ref_node)r, NULL);
+        if (id)
+            list_add(d, &l, id);
+    }
+    list_end(d, &l);
     set_header(d, "*SET_PART_LIST", d->set_members, "MEMBERS: every deformable part");
     for (size_t i = 0; i < aems_mesh_part_count(d->m); i++)
         if (aems_mesh_part_get(d->m, i)->kind == AEMS_PART_MEMBER)
@@ -358,57 +387,93 @@ static int blk_cross_sections(FILE *f, void *user, aems_error *err)
     return done(d, "the cross sections", err);
 }
 
+/* The SPC card of a nodal rigid body in the axial motion (CMO 1: global directions, CON1 5:
+ * y and z translation held, CON2 7: every rotation held; LS-DYNA's _SPC option, which
+ * Radioss' LS-DYNA input page of *CONSTRAINED_NODAL_RIGID_BODY maps to /BCS). */
+static void spc_card(dyna *d)
+{
+    str(d, "$#     cmo      con1      con2\n");
+    fr(d, 1.0, W), fi(d, 5, W), fi(d, 7, W);
+    nl(d);
+}
+
+/* Engine or body: *CONSTRAINED_NODAL_RIGID_BODY[_SPC]_INERTIA on the set of its tied rings,
+ * PNODE = the CG node (massless, in no element: OpenRadioss takes it as the main node, so it
+ * stays a rigid-wall node), the whole mass TM (lumped + the tied nodes' share; the nodal
+ * masses are replaced by the given properties) and the inertia tensor about the CG
+ * (aems_fe_rigid_body_compute). Card layout of LS-DYNA's keyword (pydyna's generated
+ * ConstrainedNodalRigidBody[Spc]Inertia): PID CID NSID PNODE IPRT DRFLAG RRFLAG; [CMO CON1
+ * CON2]; XC YC ZC TM IRCS NODEID; IXX IXY IXZ IYY IYZ IZZ; VTX VTY VTZ VRX VRY VRZ. Radioss'
+ * page lists XCOG YCOG ZCOG TM node_ID on that card: NODEID and IRCS are left 0, so both
+ * readings take the centre from XC YC ZC, the CG node's coordinates. VTX = -V0: LS-DYNA's
+ * *INITIAL_VELOCITY (IRIGID 0) leaves the velocity of an _INERTIA body to this card. */
+static void cnrb_inertia(dyna *d, long pid, long nsid, const aems_fe_rigid_body *rb,
+                         const char *what)
+{
+    int axial = d->in->motion == AEMS_FE_MOTION_AXIAL;
+    str(d, axial ? "*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA\n"
+                 : "*CONSTRAINED_NODAL_RIGID_BODY_INERTIA\n");
+    str(d, what);
+    str(d, "$#     pid       cid      nsid     pnode      iprt    drflag    rrflag\n");
+    fi(d, pid, W), fi(d, 0, W), fi(d, nsid, W), fi(d, rb->ref_node, W);
+    for (int k = 0; k < 3; k++)
+        fi(d, 0, W);
+    nl(d);
+    if (axial)
+        spc_card(d);
+    double L = d->u.length, I = d->u.mass * L * L;
+    str(d, "$#      xc        yc        zc        tm      ircs    nodeid\n");
+    fr(d, rb->xyz_m[0] * L, W), fr(d, rb->xyz_m[1] * L, W), fr(d, rb->xyz_m[2] * L, W);
+    fr(d, rb->tm_kg * d->u.mass, W), fi(d, 0, W), fi(d, 0, W);
+    nl(d);
+    str(d, "$#     ixx       ixy       ixz       iyy       iyz       izz\n");
+    for (int k = 0; k < 6; k++)
+        fr(d, rb->inertia_kg_m2[k] * I, W);
+    nl(d);
+    str(d, "$#     vtx       vty       vtz       vrx       vry       vrz\n");
+    fr(d, -d->in->v0_m_per_s * d->u.velocity, W);
+    for (int k = 0; k < 5; k++)
+        fr(d, 0.0, W);
+    nl(d);
+}
+
 static int blk_constraints(FILE *f, void *user, aems_error *err)
 {
     dyna *d = user;
     fe_out_init(d->o, f);
-    static const char hdr[] =
-        "$#     pid       cid      nsid     pnode      iprt    drflag    rrflag\n";
-    str(d, "*CONSTRAINED_NODAL_RIGID_BODY\n$ engine: rigid, tied to the engine-mount rings\n");
-    str(d, hdr);
-    fi(d, d->pid_engine, W), fi(d, 0, W), fi(d, d->set_engine, W);
-    for (int k = 0; k < 4; k++)
-        fi(d, 0, W);
-    nl(d);
-    str(d, "*CONSTRAINED_NODAL_RIGID_BODY\n$ body: rigid, tied to the rear rings\n");
-    str(d, hdr);
-    fi(d, d->pid_body, W), fi(d, 0, W), fi(d, d->set_body, W);
-    for (int k = 0; k < 4; k++)
-        fi(d, 0, W);
-    nl(d);
+    cnrb_inertia(d, d->pid_engine, d->set_engine, &d->rb_engine,
+                 "$ engine: rigid, its CG node + the engine-mount rings (mass, box inertia)\n");
+    cnrb_inertia(d, d->pid_body, d->set_body, &d->rb_body,
+                 "$ body: rigid, its CG node + the rear rings (mass, box inertia)\n");
     if (d->pid_bumper) {
-        str(d, "*CONSTRAINED_EXTRA_NODES_SET\n$ bumper reference node and front rings joined to "
-               "the rigid bumper\n"
-               "$#     pid      nsid\n");
-        fi(d, d->pid_bumper, W), fi(d, d->set_bumper, W);
+        /* the bumper plate + front rings: a nodal rigid body whose main node is the bumper
+         * reference node (mass and inertia from its nodes: the plate's shells) */
+        int axial = d->in->motion == AEMS_FE_MOTION_AXIAL;
+        str(d, axial ? "*CONSTRAINED_NODAL_RIGID_BODY_SPC\n" : "*CONSTRAINED_NODAL_RIGID_BODY\n");
+        str(d, "$ bumper: rigid, the plate's nodes + the front rings, main node its centre\n"
+               "$#     pid       cid      nsid     pnode      iprt    drflag    rrflag\n");
+        fi(d, d->rb_bumper, W), fi(d, 0, W), fi(d, d->set_bumper, W);
+        fi(d, aems_mesh_ref_node(d->m, AEMS_REF_BUMPER, NULL), W);
+        for (int k = 0; k < 3; k++)
+            fi(d, 0, W);
         nl(d);
+        if (axial)
+            spc_card(d);
     }
     return done(d, "the constraints", err);
 }
 
-static void mass_line(dyna *d, long eid, long nid, double kg)
-{
-    fi(d, eid, d->iw), fi(d, nid, d->iw);
-    char *p = fe_out_reserve(d->o, (size_t)d->rw);
-    if (fe_fmt_real(p, kg * d->u.mass, d->rw))
-        d->bad = 1;
-    else
-        fe_out_commit(d->o, (size_t)d->rw);
-    fi(d, 0, d->iw);
-    nl(d);
-}
-
+/* No *ELEMENT_MASS any more: the lumped masses are in the rigid bodies' TM. A comment says so
+ * (the placeholder stays for templates that use it). */
 static int blk_masses(FILE *f, void *user, aems_error *err)
 {
     dyna *d = user;
     fe_out_init(d->o, f);
-    str(d, "*ELEMENT_MASS\n$ lumped engine and body masses (see the mass balance)\n"
-           "$#   eid     nid            mass     pid\n");
-    mass_line(d, d->eid_mass_engine, aems_mesh_ref_node(d->m, AEMS_REF_ENGINE, NULL),
-              d->mb.engine_lumped_kg);
-    mass_line(d, d->eid_mass_body, aems_mesh_ref_node(d->m, AEMS_REF_BODY, NULL),
-              d->mb.body_lumped_kg);
-    return done(d, "*ELEMENT_MASS", err);
+    char line[200];
+    snprintf(line, sizeof line, "$ lumped masses: engine %.6g kg, body %.6g kg, in the TM of their "
+             "rigid bodies\n", d->mb.engine_lumped_kg, d->mb.body_lumped_kg);
+    str(d, line);
+    return done(d, "the masses", err);
 }
 
 /* A value placeholder holding one right-aligned fixed-width field. */
@@ -451,13 +516,16 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     d.pid_bumper = last->kind == AEMS_PART_BUMPER ? last->id : 0;
     d.pid_engine = npid + 1;
     d.pid_body = npid + 2;
+    d.rb_bumper = npid + 3;
     d.set_all = 1, d.set_engine = 2, d.set_body = 3, d.set_bumper = 4, d.set_members = 5;
+    d.set_wall = 6;
+    if ((rc = aems_fe_rigid_body_compute(m, AEMS_REF_ENGINE, &d.rb_engine, err)) ||
+        (rc = aems_fe_rigid_body_compute(m, AEMS_REF_BODY, &d.rb_body, err)))
+        return rc;
     d.set_section0 = 10;
     d.mid_steel = 1, d.mid_rigid = 2;
-    d.eid_mass_engine = aems_mesh_element_count(m) + 1;
-    d.eid_mass_body = aems_mesh_element_count(m) + 2;
-    long max_id = aems_mesh_node_count(m) > d.eid_mass_body ? aems_mesh_node_count(m)
-                                                            : d.eid_mass_body;
+    long max_id = aems_mesh_node_count(m) > aems_mesh_element_count(m)
+                      ? aems_mesh_node_count(m) : aems_mesh_element_count(m);
     if (max_id > 99999999L)
         return aems_error_set(err, AEMS_EINVAL, "%s: id %ld does not fit the I8 fields of "
                               "*NODE / *ELEMENT_SHELL", path, max_id);
@@ -497,6 +565,8 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     else
         rc |= aems_template_set(v, "bumper_node", "");
     rc |= set_int(v, "all_nodes_set", d.set_all, &bad);
+    rc |= set_int(v, "wall_nodes_set", d.set_wall, &bad);
+    rc |= set_real(v, "wall_friction", AEMS_FE_WALL_FRICTION, &bad);
     rc |= set_int(v, "member_parts_set", d.set_members, &bad);
     rc |= set_int(v, "wall_id", 1, &bad);
     rc |= set_int(v, "contact_id", 1, &bad);

@@ -62,6 +62,9 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
             aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "title", NULL);
             return AEMS_EINVAL;
         }
+    if (in->motion != AEMS_FE_MOTION_AXIAL && in->motion != AEMS_FE_MOTION_FREE)
+        return aems_error_set(err, AEMS_EINVAL, "motion = %d is neither axial (0) nor free (1)",
+                              (int)in->motion);
     if (in->n_members < 1 || in->n_members > AEMS_FE_MAX_MEMBERS)
         return aems_error_set(err, AEMS_EINVAL, "n_members = %zu must be in 1..%d",
                               in->n_members, AEMS_FE_MAX_MEMBERS);
@@ -207,5 +210,74 @@ int aems_fe_mass_balance_compute(const aems_mesh *m, aems_fe_mass_balance *out, 
         aems_error_set_subject(err, AEMS_SUBJECT_ELEMENT, "rho", NULL);
         return AEMS_EDESIGN;
     }
+    return AEMS_OK;
+}
+
+/* Add a point mass kg at xyz to an inertia tensor about c (IXX IXY IXZ IYY IYZ IZZ; the
+ * products as LS-DYNA's *CONSTRAINED_NODAL_RIGID_BODY_INERTIA takes them, the tensor's
+ * off-diagonal terms -sum m x y). */
+static void add_point(double I[6], const double c[3], const double xyz[3], double kg)
+{
+    double x = xyz[0] - c[0], y = xyz[1] - c[1], z = xyz[2] - c[2];
+    I[0] += kg * (y * y + z * z);
+    I[1] -= kg * x * y;
+    I[2] -= kg * x * z;
+    I[3] += kg * (x * x + z * z);
+    I[4] -= kg * y * z;
+    I[5] += kg * (x * x + y * y);
+}
+
+/* The engine or body rigid body: the mass balance's lumped mass as a uniform box on the CG
+ * node, plus the tied rings' nodes, each with a quarter of every shell of the end row next to
+ * it (the lumped shell mass of an explicit solver's 4-node shell). */
+int aems_fe_rigid_body_compute(const aems_mesh *m, aems_ref_node which, aems_fe_rigid_body *out,
+                               aems_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (which != AEMS_REF_ENGINE && which != AEMS_REF_BODY)
+        return aems_error_set(err, AEMS_EINVAL, "rigid body %d: only the engine and the body "
+                              "carry given mass properties", (int)which);
+    aems_fe_mass_balance mb;
+    int rc = aems_fe_mass_balance_compute(m, &mb, err);
+    if (rc)
+        return rc;
+    const aems_fe_input *in = aems_mesh_input(m);
+    out->ref_node = aems_mesh_ref_node(m, which, out->xyz_m);
+    int engine = which == AEMS_REF_ENGINE;
+    out->lumped_kg = engine ? mb.engine_lumped_kg : mb.body_lumped_kg;
+    out->box_m[0] = engine ? AEMS_FE_ENGINE_BOX_X_M : AEMS_FE_BODY_BOX_X_M;
+    out->box_m[1] = engine ? AEMS_FE_ENGINE_BOX_Y_M : AEMS_FE_BODY_BOX_Y_M;
+    out->box_m[2] = engine ? AEMS_FE_ENGINE_BOX_Z_M : AEMS_FE_BODY_BOX_Z_M;
+    const double *b = out->box_m, M = out->lumped_kg;
+    out->box_inertia_kg_m2[0] = M * (b[1] * b[1] + b[2] * b[2]) / 12;
+    out->box_inertia_kg_m2[1] = M * (b[0] * b[0] + b[2] * b[2]) / 12;
+    out->box_inertia_kg_m2[2] = M * (b[0] * b[0] + b[1] * b[1]) / 12;
+    out->inertia_kg_m2[0] = out->box_inertia_kg_m2[0];
+    out->inertia_kg_m2[3] = out->box_inertia_kg_m2[1];
+    out->inertia_kg_m2[5] = out->box_inertia_kg_m2[2];
+    for (size_t i = 0; i < aems_mesh_part_count(m); i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(m, i);
+        int ring = aems_mesh_tie_ring(m, p, which);
+        if (ring < 0)
+            continue;
+        int row = ring == 0 ? 0 : p->n_rows - 1;
+        double rho_t = in->material.density_kg_m3 * p->thickness_m;
+        for (int j = 0; j < p->n_circ; j++) {
+            long id, n[4];
+            aems_mesh_part_element(m, p, (long)row * p->n_circ + j, &id, n);
+            double kg = rho_t * quad_area(m, n) / 4, xyz[3];
+            for (int c = ring == 0 ? 0 : 2, e = c + 2; c < e; c++) { /* its two ring nodes */
+                aems_mesh_node_xyz(m, n[c], xyz);
+                out->tied_kg += kg;
+                add_point(out->inertia_kg_m2, out->xyz_m, xyz, kg);
+            }
+        }
+    }
+    out->tm_kg = out->lumped_kg + out->tied_kg;
+    /* products of inertia that are rounding noise of a symmetric layout are zero */
+    double trace = out->inertia_kg_m2[0] + out->inertia_kg_m2[3] + out->inertia_kg_m2[5];
+    for (int k = 1; k < 5; k += (k == 2 ? 2 : 1))
+        if (fabs(out->inertia_kg_m2[k]) < 1e-12 * trace)
+            out->inertia_kg_m2[k] = 0;
     return AEMS_OK;
 }

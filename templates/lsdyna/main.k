@@ -21,8 +21,8 @@ $#     ihq        qh
 $#    hgen      rwen    slnten     rylen
          2         2         2         1
 *CONTROL_CONTACT
-$ RWPNAL > 0: nodes of rigid bodies (bumper, engine and body ties) meet the rigid wall
-$ by penalty; with 0 LS-DYNA would let the rigid bumper pass through the wall.
+$ RWPNAL > 0: nodes of rigid bodies (the bumper, engine and body main nodes) meet the rigid
+$ wall by penalty; with 0 LS-DYNA would let them pass through the wall.
 $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
        0.1       1.0         1         0         1         0         1         0
 *CONTROL_SHELL
@@ -66,19 +66,21 @@ $#    nsid    nsidex     boxid    irigid      icid
 $#      vx        vy        vz       vxr       vyr       vzr
 {{vx}}       0.0       0.0       0.0       0.0       0.0
 *RIGIDWALL_PLANAR_ID
+$ slaves: the members' nodes outside the rigid bodies and the rigid bodies' main nodes (the
+$ engine, body and bumper reference nodes: the bumper and the engine stop at the wall)
 $#      id                                                                   title
 {{wall_id}}rigid wall x = 0, normal +x
 $#    nsid    nsidex     boxid    offset     birth     death     rwksf
-{{all_nodes_set}}         0         0       0.0       0.0     1e+20       1.0
+{{wall_nodes_set}}         0         0       0.0       0.0     1e+20       1.0
 $#      xt        yt        zt        xh        yh        zh      fric      wvel
-       0.0       0.0       0.0{{wall_normal_head}}       0.0       0.0       0.0       0.0
+       0.0       0.0       0.0{{wall_normal_head}}       0.0       0.0{{wall_friction}}       0.0
 *CONTACT_AUTOMATIC_SINGLE_SURFACE_ID
 $#     cid                                                                 heading
 {{contact_id}}members self contact
 $#    ssid      msid     sstyp     mstyp    sboxid    mboxid       spr       mpr
 {{member_parts_set}}         0         2         0         0         0         0         0
 $#      fs        fd        dc        vc       vdc    penchk        bt        dt
-       0.2       0.2       0.0       0.0      20.0         0       0.0     1e+20
+{{wall_friction}}{{wall_friction}}       0.0       0.0      20.0         0       0.0     1e+20
 $#     sfs       sfm       sst       mst      sfst      sfmt       fsf       vsf
        1.0       1.0       0.0       0.0       1.0       1.0       1.0       1.0
 *END

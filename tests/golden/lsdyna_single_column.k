@@ -24,8 +24,8 @@ $#     ihq        qh
 $#    hgen      rwen    slnten     rylen
          2         2         2         1
 *CONTROL_CONTACT
-$ RWPNAL > 0: nodes of rigid bodies (bumper, engine and body ties) meet the rigid wall
-$ by penalty; with 0 LS-DYNA would let the rigid bumper pass through the wall.
+$ RWPNAL > 0: nodes of rigid bodies (the bumper, engine and body main nodes) meet the rigid
+$ wall by penalty; with 0 LS-DYNA would let them pass through the wall.
 $#  slsfac    rwpnal    islchk    shlthk    penopt    thkchg     orien    enmass
        0.1       1.0         1         0         1         0         1         0
 *CONTROL_SHELL
@@ -238,7 +238,7 @@ $#   eid     pid      n1      n2      n3      n4
       69       1      69      70      80      79
       70       1      70      61      71      80
 *SET_NODE_LIST
-$ ALL_NODES: every node (initial velocity, wall)
+$ ALL_NODES: every node (initial velocity)
 $#     sid       da1       da2       da3       da4    solver
          1       0.0       0.0       0.0       0.0
          1         2         3         4         5         6         7         8
@@ -253,17 +253,29 @@ $#     sid       da1       da2       da3       da4    solver
         73        74        75        76        77        78        79        80
         81        82
 *SET_NODE_LIST
-$ ENGINE: engine CG node + rings at the engine mount
+$ ENGINE: rings at the engine mount
 $#     sid       da1       da2       da3       da4    solver
          2       0.0       0.0       0.0       0.0
-        81         1         2         3         4         5         6         7
-         8         9        10
+         1         2         3         4         5         6         7         8
+         9        10
 *SET_NODE_LIST
-$ BODY: body CG node + rear rings
+$ BODY: rear rings
 $#     sid       da1       da2       da3       da4    solver
          3       0.0       0.0       0.0       0.0
-        82        71        72        73        74        75        76        77
-        78        79        80
+        71        72        73        74        75        76        77        78
+        79        80
+*SET_NODE_LIST
+$ WALL: the members' nodes outside the rigid bodies + the rigid bodies' main nodes
+$#     sid       da1       da2       da3       da4    solver
+         6       0.0       0.0       0.0       0.0
+        11        12        13        14        15        16        17        18
+        19        20        21        22        23        24        25        26
+        27        28        29        30        31        32        33        34
+        35        36        37        38        39        40        41        42
+        43        44        45        46        47        48        49        50
+        51        52        53        54        55        56        57        58
+        59        60        61        62        63        64        65        66
+        67        68        69        70        81        82
 *SET_PART_LIST
 $ MEMBERS: every deformable part
 $#     sid       da1       da2       da3       da4    solver
@@ -281,31 +293,45 @@ $#    psid       xct       yct       zct       xch       ych       zch    radius
         11     326.0       0.0     350.0     426.0       0.0     350.0       0.0
 $#    xhev      yhev      zhev      lenl      lenm        id     itype
      326.0     100.0     350.0       0.0       0.0         0         0
-*CONSTRAINED_NODAL_RIGID_BODY
-$ engine: rigid, tied to the engine-mount rings
+*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA
+$ engine: rigid, its CG node + the engine-mount rings (mass, box inertia)
 $#     pid       cid      nsid     pnode      iprt    drflag    rrflag
-         2         0         2         0         0         0         0
-*CONSTRAINED_NODAL_RIGID_BODY
-$ body: rigid, tied to the rear rings
+         2         0         2        81         0         0         0
+$#     cmo      con1      con2
+       1.0         5         7
+$#      xc        yc        zc        tm      ircs    nodeid
+       1.0       0.0     350.0 205.13953         0         0
+$#     ixx       ixy       ixz       iyy       iyz       izz
+ 14521539.       0.0       0.0 12300484.       0.0 14521056.
+$#     vtx       vty       vtz       vrx       vry       vrz
+     -10.0       0.0       0.0       0.0       0.0       0.0
+*CONSTRAINED_NODAL_RIGID_BODY_SPC_INERTIA
+$ body: rigid, its CG node + the rear rings (mass, box inertia)
 $#     pid       cid      nsid     pnode      iprt    drflag    rrflag
-         3         0         3         0         0         0         0
-*ELEMENT_MASS
-$ lumped engine and body masses (see the mass balance)
-$#   eid     nid            mass     pid
-      71      81           205.0       0
-      72      82     818.0465275       0
+         3         0         3        82         0         0         0
+$#     cmo      con1      con2
+       1.0         5         7
+$#      xc        yc        zc        tm      ircs    nodeid
+     351.0       0.0     350.0 818.18606         0         0
+$#     ixx       ixy       ixz       iyy       iyz       izz
+ 3.122e+08       0.0       0.0 7.287e+08       0.0 8.105e+08
+$#     vtx       vty       vtz       vrx       vry       vrz
+     -10.0       0.0       0.0       0.0       0.0       0.0
+$ lumped masses: engine 205 kg, body 818.047 kg, in the TM of their rigid bodies
 *INITIAL_VELOCITY
 $#    nsid    nsidex     boxid    irigid      icid
          1         0         0         0         0
 $#      vx        vy        vz       vxr       vyr       vzr
      -10.0       0.0       0.0       0.0       0.0       0.0
 *RIGIDWALL_PLANAR_ID
+$ slaves: the members' nodes outside the rigid bodies and the rigid bodies' main nodes (the
+$ engine, body and bumper reference nodes: the bumper and the engine stop at the wall)
 $#      id                                                                   title
          1rigid wall x = 0, normal +x
 $#    nsid    nsidex     boxid    offset     birth     death     rwksf
-         1         0         0       0.0       0.0     1e+20       1.0
+         6         0         0       0.0       0.0     1e+20       1.0
 $#      xt        yt        zt        xh        yh        zh      fric      wvel
-       0.0       0.0       0.0       1.0       0.0       0.0       0.0       0.0
+       0.0       0.0       0.0       1.0       0.0       0.0       0.2       0.0
 *CONTACT_AUTOMATIC_SINGLE_SURFACE_ID
 $#     cid                                                                 heading
          1members self contact
