@@ -311,8 +311,9 @@ static void test_set_ids(void **state)
  * the plane x = the middle of the member's last element row, normal +x), SECFORC / RBDOUT /
  * RCFORC at the history interval, Cowper–Symonds C = 40.4 1/s = 0.0404 1/ms and P = 5 on the
  * flow curve, crash shell settings ISTUPD 1 and BWC 1. The fixture's 20 mm mesh: k2p from
- * x = 1 mm, 750 mm long, ceil(750/20) = 38 rows: plane at 751 - 750/76 = 741.132 mm; k1p 350
- * mm, 18 rows, ends at 1101 mm: 1101 - 350/36 = 1091.278 mm. */
+ * x = 1 + 4 mm (gap + the bumper spacer), 750 mm long, ceil(750/20) = 38 rows: plane at
+ * 755 - 750/76 = 745.132 mm; k1p 350 mm after the 2.5 mm engine spacer, 18 rows, ends at
+ * 1107.5 mm: 1107.5 - 350/36 = 1097.778 mm. */
 static void test_crash_outputs(void **state)
 {
     fixture *f = *state;
@@ -341,9 +342,9 @@ static void test_crash_outputs(void **state)
     assert_int_equal(nmem, 4);
     assert_null(data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 4, 0));
     const char *l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 0, 1);
-    assert_true(fabs(fnum(l, 10, 10) - 741.132) < 1e-3);
+    assert_true(fabs(fnum(l, 10, 10) - 745.132) < 1e-3);
     l = data_line(f->deck, "*DATABASE_CROSS_SECTION_PLANE_ID", 1, 1);
-    assert_true(fabs(fnum(l, 10, 10) - 1091.278) < 1e-3);
+    assert_true(fabs(fnum(l, 10, 10) - 1097.778) < 1e-3);
     static const char *const out[] = {"*DATABASE_SECFORC", "*DATABASE_RBDOUT",
                                       "*DATABASE_RCFORC"};
     for (int k = 0; k < 3; k++) {
@@ -580,7 +581,7 @@ static void test_rigid_bodies(void **state)
     assert_null(strstr(deck, "_SPC"));
     const char *l = data_line(deck, "*CONSTRAINED_NODAL_RIGID_BODY_INERTIA", 0, 1);
     assert_non_null(l);
-    assert_true(fabs(fnum(l, 0, 10) - 751.0) < 1e-9); /* XC right after card 1 */
+    assert_true(fabs(fnum(l, 0, 10) - 756.25) < 1e-9); /* XC right after card 1 */
     assert_non_null(data_line(deck, "*CONSTRAINED_NODAL_RIGID_BODY", 0, 0));
     free(deck);
     aems_mesh_free(m);

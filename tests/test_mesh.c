@@ -162,7 +162,10 @@ static void test_interface_rings(void **state)
         double xa[3], xb[3];
         aems_mesh_node_xyz(m, a, xa);
         aems_mesh_node_xyz(m, b, xb);
-        assert_true(xa[0] == 0.001 + 0.75 && xb[0] == 0.001 + 0.75);
+        /* the rigid spacers (issue 16): the tubes start 3 + 1 = 4 mm behind the bumper plate
+         * at gap 1 mm, and k1p 1.0 + 1.5 = 2.5 mm behind k2p's rear ring */
+        assert_rel(xa[0], 0.001 + 0.004 + 0.75, 1e-15);
+        assert_rel(xb[0], 0.001 + 0.004 + 0.75 + 0.0025, 1e-15);
         aems_mesh_node_xyz(m, aems_mesh_ring_node(m, k1p, k1p->n_rows, j), xb);
         assert_true(xb[0] == k1p->x1_m);
     }
@@ -172,10 +175,12 @@ static void test_interface_rings(void **state)
     aems_mesh_node_xyz(m, aems_mesh_ring_node(m, k1p, 0, 0), c);
     assert_rel(c[1], -(0.09 - 0.0015) / 2, 1e-12);
     assert_rel(c[2], 0.35 - (0.15 - 0.0015) / 2, 1e-12);
-    assert_rel(k1p->x1_m, 0.001 + 0.75 + 0.35, 1e-15);
+    assert_rel(k1p->x1_m, 0.001 + 0.004 + 0.75 + 0.0025 + 0.35, 1e-15);
+    assert_rel(k2p->x0_m, 0.005, 1e-15);
+    assert_true(aems_mesh_part_get(m, 4)->x0_m == 0.001); /* the bumper plate at gap */
     double cg[3];
     assert_true(aems_mesh_ref_node(m, AEMS_REF_ENGINE, cg) > 0);
-    assert_rel(cg[0], 0.751, 1e-12);
+    assert_rel(cg[0], 0.755 + 0.00125, 1e-12); /* the middle of the engine-mount spacer */
     assert_rel(cg[2], 0.55, 1e-12); /* mean of the tube heights 0.35 and 0.75 */
     aems_mesh_free(m);
 }

@@ -190,6 +190,13 @@ long aems_mesh_ring_node(const aems_mesh *m, const aems_mesh_part *p, int r, int
  * member when it is in region 1, the bumper the front ring of each tube. */
 int aems_mesh_tie_ring(const aems_mesh *m, const aems_mesh_part *p, aems_ref_node which);
 
+/* The rigid spacer along x where a rigid body joins two contact surfaces (no initial
+ * penetration): AEMS_REF_ENGINE, between the region-2 and region-1 members of a tube (the
+ * largest t2 + t1, 0 without such a joint); AEMS_REF_BUMPER, between the bumper plate (at
+ * x = gap) and the tubes' front (bumper thickness + the thickest first member, 0 without a
+ * bumper); 0 for the body. */
+double aems_mesh_joint_gap(const aems_mesh *m, aems_ref_node which);
+
 /* SI coordinates of any node id (1..node_count); returns AEMS_EINVAL for a bad id. */
 int aems_mesh_node_xyz(const aems_mesh *m, long id, double xyz[3]);
 

@@ -334,10 +334,12 @@ static int blk_sets(FILE *f, void *user, aems_error *err)
             list_add(d, &l, id);
     }
     list_end(d, &l);
-    set_header(d, "*SET_PART_LIST", d->set_members, "MEMBERS: every deformable part");
+    /* the self-contact's parts: every shell part, the bumper plate included (as the Abaqus
+     * deck's general contact); aems_mesh_joint_gap keeps them apart at the rigid joints */
+    set_header(d, "*SET_PART_LIST", d->set_members,
+               "CONTACT: the members and the bumper plate (the self-contact)");
     for (size_t i = 0; i < aems_mesh_part_count(d->m); i++)
-        if (aems_mesh_part_get(d->m, i)->kind == AEMS_PART_MEMBER)
-            list_add(d, &l, aems_mesh_part_get(d->m, i)->id);
+        list_add(d, &l, aems_mesh_part_get(d->m, i)->id);
     list_end(d, &l);
     /* one part set per member part, for its *DATABASE_CROSS_SECTION_PLANE */
     for (size_t i = 0; i < aems_mesh_part_count(d->m); i++) {

@@ -22,10 +22,39 @@ struct aems_mesh {
     long n_shell_nodes, n_nodes, n_elems;
     double ref_xyz[AEMS_REF_COUNT][3];
     long ref_id[AEMS_REF_COUNT];
+    double joint_gap_m[AEMS_REF_COUNT]; /* the rigid spacers (aems_mesh_joint_gap) */
 };
 
 const aems_fe_input *aems_mesh_input(const aems_mesh *m) { return &m->in; }
 const aems_layout *aems_mesh_layout(const aems_mesh *m) { return &m->layout; }
+
+double aems_mesh_joint_gap(const aems_mesh *m, aems_ref_node which)
+{
+    return which >= 0 && which < AEMS_REF_COUNT ? m->joint_gap_m[which] : 0;
+}
+
+/* The rigid spacers of the contact (issue 16, Starter warnings 1167/343 of the shared run:
+ * 104 initial penetrations, the k2 and k1 rings at the engine mount 0.25 mm apart on their
+ * own mid-surfaces, inside the contact distance (t_a + t_b)/2). Where a rigid body joins two
+ * contact surfaces, they are set apart along x by t_a + t_b, twice that distance: at the
+ * engine mount the largest sum of the region-2 and region-1 walls that meet there, at the
+ * front the bumper plate's thickness plus the thickest first member. The rigid body spans the
+ * spacer, so no member length, mass or stiffness changes. */
+static void joint_gaps(const aems_fe_input *in, const aems_layout *layout, double gap[])
+{
+    for (size_t t = 0; t < layout->n_tubes; t++) {
+        const aems_layout_tube *tu = &layout->tube[t];
+        double t0 = in->member[aems_fe_input_find(in, tu->segment[0].member)].t_m;
+        if (layout->has_bumper)
+            gap[AEMS_REF_BUMPER] = fmax(gap[AEMS_REF_BUMPER], layout->bumper_thickness_m + t0);
+        for (size_t s = 1; s < tu->n_segments; s++)
+            if (tu->segment[s - 1].region == 2 && tu->segment[s].region == 1)
+                gap[AEMS_REF_ENGINE] = fmax(
+                    gap[AEMS_REF_ENGINE],
+                    in->member[aems_fe_input_find(in, tu->segment[s - 1].member)].t_m +
+                        in->member[aems_fe_input_find(in, tu->segment[s].member)].t_m);
+    }
+}
 size_t aems_mesh_part_count(const aems_mesh *m) { return m->n_parts; }
 long aems_mesh_node_count(const aems_mesh *m) { return m->n_nodes; }
 long aems_mesh_shell_node_count(const aems_mesh *m) { return m->n_shell_nodes; }
@@ -147,6 +176,8 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
     m->in = *in;
     m->layout = *layout;
     const double size = in->element_size_m;
+    joint_gaps(in, layout, m->joint_gap_m);
+    const double gap_b = m->joint_gap_m[AEMS_REF_BUMPER], gap_e = m->joint_gap_m[AEMS_REF_ENGINE];
     long node = 1, elem = 1;
     double ymin = INFINITY, ymax = -INFINITY, zmin = INFINITY, zmax = -INFINITY;
     double x_engine = 0, x_body = 0, zsum = 0;
@@ -180,7 +211,7 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
         }
         for (int inst = 0; inst < (tu->mirror ? 2 : 1); inst++) {
             double yc = inst ? -tu->y_m : tu->y_m;
-            double x = in->gap_m;
+            double x = in->gap_m + gap_b; /* the bumper plate at gap, the tubes behind it */
             int prev = -1;
             n_inst++;
             zsum += tu->z_m;
@@ -218,6 +249,11 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
                     aems_error_set_subject(err, AEMS_SUBJECT_MEMBER, mb->name, "l");
                     return AEMS_EINVAL;
                 }
+                if (s > 0 && tu->segment[s - 1].region == 2 && mb->region == 1) {
+                    x_engine += x + gap_e / 2; /* the engine CG: the middle of the spacer */
+                    n_engine++;
+                    x += gap_e;
+                }
                 p->x0_m = x;
                 p->x1_m = x + mb->l_m;
                 p->yc_m = yc;
@@ -235,17 +271,13 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
                 node += p->node_count;
                 elem += p->elem_count;
                 m->prev[m->n_parts] = prev;
-                if (s > 0 && tu->segment[s - 1].region == 2 && mb->region == 1) {
-                    x_engine += x;
-                    n_engine++;
-                }
                 prev = (int)m->n_parts++;
                 x = p->x1_m;
             }
             const aems_layout_segment *first = &tu->segment[0];
             const aems_layout_segment *last = &tu->segment[tu->n_segments - 1];
             if (first->region == 1) {        /* no region 2: the engine drives the front */
-                x_engine += in->gap_m;
+                x_engine += in->gap_m + gap_b;
                 n_engine++;
             } else if (last->region == 2) {  /* no region 1: the engine sits at the rear */
                 x_engine += x;

@@ -76,7 +76,7 @@ $#      xt        yt        zt        xh        yh        zh      fric      wvel
        0.0       0.0       0.0{{wall_normal_head}}       0.0       0.0{{wall_friction}}       0.0
 *CONTACT_AUTOMATIC_SINGLE_SURFACE_ID
 $#     cid                                                                 heading
-{{contact_id}}members self contact
+{{contact_id}}members and bumper self contact
 $#    ssid      msid     sstyp     mstyp    sboxid    mboxid       spr       mpr
 {{member_parts_set}}         0         2         0         0         0         0         0
 $#      fs        fd        dc        vc       vdc    penchk        bt        dt

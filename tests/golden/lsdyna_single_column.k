@@ -277,7 +277,7 @@ $#     sid       da1       da2       da3       da4    solver
         59        60        61        62        63        64        65        66
         67        68        69        70        81        82
 *SET_PART_LIST
-$ MEMBERS: every deformable part
+$ CONTACT: the members and the bumper plate (the self-contact)
 $#     sid       da1       da2       da3       da4    solver
          5       0.0       0.0       0.0       0.0
          1
@@ -334,7 +334,7 @@ $#      xt        yt        zt        xh        yh        zh      fric      wvel
        0.0       0.0       0.0       1.0       0.0       0.0       0.2       0.0
 *CONTACT_AUTOMATIC_SINGLE_SURFACE_ID
 $#     cid                                                                 heading
-         1members self contact
+         1members and bumper self contact
 $#    ssid      msid     sstyp     mstyp    sboxid    mboxid       spr       mpr
          5         0         2         0         0         0         0         0
 $#      fs        fd        dc        vc       vdc    penchk        bt        dt
