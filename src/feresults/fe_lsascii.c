@@ -34,6 +34,7 @@
 #include <string.h>
 
 #include "fe_results_internal.h"
+#include "grow.h"
 
 static const char *const kind_names[AEMS_LSASCII_N] = {"glstat", "matsum", "rwforc",
                                                        "nodout", "secforc", "rbdout"};
@@ -86,14 +87,10 @@ static int state_end(builder *b, long line)
         return fail(b, line, "%s", "the state before this line has fewer items than the first "
                                    "state (a file cut short?)");
     }
-    if (b->n_rows == b->cap_rows) {
-        size_t cap = b->cap_rows ? 2 * b->cap_rows : 256;
-        double *nv = realloc(b->v, cap * b->n_cols * sizeof *nv);
-        if (!nv)
-            return nomem(b);
-        b->v = nv;
-        b->cap_rows = cap;
-    }
+    double *nv = grow_array(b->v, &b->cap_rows, b->n_rows, b->n_cols * sizeof *nv, 256);
+    if (!nv)
+        return nomem(b);
+    b->v = nv;
     b->row[0] = b->time;
     memcpy(b->v + b->n_rows * b->n_cols, b->row, b->n_cols * sizeof *b->row);
     b->n_rows++;

@@ -26,6 +26,7 @@
 #include <strings.h>
 
 #include "fe_results_internal.h"
+#include "grow.h"
 
 /* The global variables by code (1-based), the names th_to_csv writes. */
 static const char *const global_names[] = {
@@ -251,22 +252,6 @@ static int code_columns(colbuf *cb, const t01 *f, const unsigned char *r, int n,
     return 0;
 }
 
-/* Room in *vals for row number `rows` of m values: the capacity (in rows) doubles from 1024
- * when full. -1 when out of memory (*vals kept). */
-static int grow_rows(double **vals, size_t *cap, size_t rows, size_t m)
-{
-    if (rows < *cap)
-        return 0;
-    size_t c = *cap ? 2 * *cap : 1024;
-    double *nv = realloc(*vals, c * m * sizeof *nv);
-    if (!nv)
-        return -1;
-    *vals = nv;
-    *cap = c;
-    return 0;
-}
-
-/* Hand the columns and the rows' values over to the table. */
 static void th_take(aems_th *out, colbuf *cb, double **vals, size_t rows, const char *source)
 {
     out->n_rows = rows;
@@ -299,13 +284,10 @@ static char (*read_titles(const char *path, size_t *n))[16]
             continue;
         }
         want_name = 0;
-        if (*n == cap) {
-            cap = cap ? 2 * cap : 64;
-            char (*nn)[16] = realloc(names, cap * sizeof *nn);
-            if (!nn)
-                break;
-            names = nn;
-        }
+        char (*nn)[16] = grow_array(names, &cap, *n, sizeof *nn, 64);
+        if (!nn)
+            break;
+        names = nn;
         copy_trim(names[*n], 16, line, strlen(line));
         (*n)++;
     }
@@ -464,8 +446,10 @@ int aems_th_read_t01(const char *path, const char *titles_path, aems_th *out,
             break;
         if (k < 0 || rn < 4)
             T01_FAIL("malformed time record");
-        if (grow_rows(&vals, &cap, rows, m))
+        double *nv = grow_array(vals, &cap, rows, m * sizeof *nv, 1024);
+        if (!nv)
             goto nomem;
+        vals = nv;
         double *row = vals + rows * m;
         row[0] = get_f32(&f, r);
         size_t c = 1;
@@ -624,8 +608,10 @@ int aems_th_read_csv(const char *path, aems_th *out, aems_error *err)
             break;
         if (*p == '\n' || *p == '\r')
             continue;
-        if (grow_rows(&vals, &cap, rows, m))
+        double *nv = grow_array(vals, &cap, rows, m * sizeof *nv, 1024);
+        if (!nv)
             goto nomem;
+        vals = nv;
         for (size_t c = 0; c < m; c++) {
             char *stop;
             errno = 0;

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "embedded.h"
+#include "grow.h"
 
 #define TEMPLATE_MAX_BYTES (4u << 20)
 
@@ -71,14 +72,10 @@ static tvar *slot(aems_template_vars *v, const char *name)
         t->value = NULL;
         return t;
     }
-    if (v->n == v->cap) {
-        size_t cap = v->cap ? 2 * v->cap : 32;
-        tvar *nv = realloc(v->v, cap * sizeof *nv);
-        if (!nv)
-            return NULL;
-        v->v = nv;
-        v->cap = cap;
-    }
+    tvar *nv = grow_array(v->v, &v->cap, v->n, sizeof *nv, 32);
+    if (!nv)
+        return NULL;
+    v->v = nv;
     t = &v->v[v->n];
     memset(t, 0, sizeof *t);
     t->name = strdup(name);

@@ -4,6 +4,7 @@
 #include "file_read.h"
 #include "aems/io.h"
 #include "aems/verify.h"
+#include "grow.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -154,16 +155,12 @@ int aems_ccx_dat_parse(const char *text, size_t len, aems_ccx_dat *out, aems_err
                                       "set %s: 'total %s' has no value line (file cut?)",
                                       t.set, t.what);
             }
-            if (out->n == cap) {
-                size_t nc = cap ? 2 * cap : 16;
-                aems_ccx_total *grown = realloc(out->totals, nc * sizeof *grown);
-                if (!grown) {
-                    aems_ccx_dat_free(out);
-                    return aems_error_set(err, AEMS_ENOMEM, "out of memory");
-                }
-                out->totals = grown;
-                cap = nc;
+            aems_ccx_total *grown = grow_array(out->totals, &cap, out->n, sizeof *grown, 16);
+            if (!grown) {
+                aems_ccx_dat_free(out);
+                return aems_error_set(err, AEMS_ENOMEM, "out of memory");
             }
+            out->totals = grown;
             out->totals[out->n++] = t;
         }
     }

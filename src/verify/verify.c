@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "file_read.h"
+#include "grow.h"
 
 /* The manifest is small: a bigger file is not one (and /dev/zero is not read forever). */
 #define MANIFEST_MAX (1u << 20)
@@ -116,14 +117,10 @@ static const job_cache *run_job(verify_ctx *c, const char *job)
     for (size_t i = 0; i < c->n_jobs; i++)
         if (!strcmp(c->jobs[i].job, job))
             return &c->jobs[i];
-    if (c->n_jobs == c->cap_jobs) {
-        size_t nc = c->cap_jobs ? 2 * c->cap_jobs : 8;
-        job_cache *g = realloc(c->jobs, nc * sizeof *g);
-        if (!g)
-            return NULL;
-        c->jobs = g;
-        c->cap_jobs = nc;
-    }
+    job_cache *g = grow_array(c->jobs, &c->cap_jobs, c->n_jobs, sizeof *g, 8);
+    if (!g)
+        return NULL;
+    c->jobs = g;
     job_cache *j = &c->jobs[c->n_jobs++];
     memset(j, 0, sizeof *j);
     snprintf(j->job, sizeof j->job, "%s", job);
