@@ -136,6 +136,17 @@ typedef struct lms_taylor {
 void lms_taylor_integrator(lms_taylor *tl, const lms_model *m, const aems_lms_options *o,
                            double t_end, lms_integrator *out);
 
+/* The state y = sum_k c[k] s^k of a series of n >= 1 terms at s, by Horner's rule: the one
+ * evaluation of both integrators' series (lms_taylor's steps, lms_sim's a1 sampling). */
+static inline void lms_series_eval(const double (*c)[4], int n, double s, double *y)
+{
+    for (int i = 0; i < 4; i++)
+        y[i] = c[n - 1][i];
+    for (int k = n - 2; k >= 0; k--)
+        for (int i = 0; i < 4; i++)
+            y[i] = y[i] * s + c[k][i];
+}
+
 /* lms_metrics.c */
 void lms_metrics_begin(aems_lms_metrics *mt, const lms_model *m);
 void lms_metrics_point(aems_lms_metrics *mt, const lms_model *m, double t, const double *y);

@@ -444,13 +444,7 @@ static void series_build(state_series *ss, const lms_model *m, const double *y_h
 
 static void series_eval(const state_series *ss, double s, double *y)
 {
-    const double (*d)[4] = ss->d;
-    int n = ss->n;
-    for (int i = 0; i < 4; i++)
-        y[i] = d[n - 1][i];
-    for (int k = n - 2; k >= 0; k--)
-        for (int i = 0; i < 4; i++)
-            y[i] = y[i] * s + d[k][i];
+    lms_series_eval(ss->d, ss->n, s, y);
 }
 
 /* The state at tk (t_lo <= tk <= t_hi) into yv: from the series, built on first use in this

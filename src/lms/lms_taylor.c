@@ -80,15 +80,10 @@ static int build_series(lms_taylor *tl, double h)
     return 0;
 }
 
+/* The step's state at s in [0, 1] (y(t0 + s h)). */
 static void series_state(const lms_taylor *tl, double s, double *y)
 {
-    const double (*e)[4] = tl->e;
-    int n = tl->n;
-    for (int i = 0; i < 4; i++)
-        y[i] = e[n - 1][i];
-    for (int k = n - 2; k >= 0; k--)
-        for (int i = 0; i < 4; i++)
-            y[i] = y[i] * s + e[k][i];
+    lms_series_eval(tl->e, tl->n, s, y);
 }
 
 /* a root function along the step: F(s) = dir G(s) = sum_k p_k s^k (F < 0: near side) */
