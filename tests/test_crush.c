@@ -669,11 +669,52 @@ static void reference_tune(aems_lms_solver *s, aems_lms_result *r, const double 
     }
 }
 
-/* Issue 13 item 5: the crush-tuned sweep (the run of the last round reused as the point's
- * run, the shares and F̄p,max of the columns kept per thread, a 2-cycle of the closing speeds
- * cut short) gives bit for bit the points of the reference: tune every point from V0 with
- * every round, then run the tuned case with the sweep's options; the rule-1 companion
- * (Δr 0.05, off the grid) from the point's settled speeds. Table 2 grid, 308 points, 23 of which never settle. */
+/* The closing speeds the run of the springs tuned at v gives (one round: G(v)); two rounds
+ * (G(G(v))) with twice set. */
+static void rounds_of(aems_lms_solver *s, aems_lms_result *r, const aems_lms_case *c,
+                      const aems_column_input *ci, const aems_crush_design_options *o,
+                      const aems_lms_options *lo, const double v[2], int twice, double out[2])
+{
+    static aems_crush_tuned tu;
+    aems_lms_options opt = *lo;
+    opt.record_history = 1;
+    opt.output_dt_s = 0.0;
+    opt.a1_dt_s = 0.0;
+    double x[2] = {v[0], v[1]};
+    for (int k = 0; k <= twice; k++) {
+        assert_int_equal(aems_crush_tune_springs(c, ci, o, x, &tu, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_run(s, &tu.lms, &opt, r, NULL), AEMS_OK);
+        aems_crush_closing_speeds(r, x);
+    }
+    out[0] = x[0];
+    out[1] = x[1];
+}
+
+static double dist(const double *a, const double *b)
+{
+    return fmax(fabs(a[0] - b[0]), fabs(a[1] - b[1]));
+}
+
+/* Issue 13 item 5: the crush-tuned sweep against the reference, the crush tuning as it was
+ * before the speed work: every point tuned alone from V0 with every round run (a 2-cycle to
+ * the cap), then run with the sweep's options; the rule-1 companion (Δr 0.05, off the grid)
+ * from the point's settled speeds. Table 2 grid, 308 points, 23 of which never settle.
+ * The sweep starts each point's rounds from the speeds extrapolated along its γ row and ends
+ * a 2-cycle when its ends repeat within the iteration tolerance τ = 1e-6 m/s, so its speeds
+ * differ from the reference's within what τ allows, not bit for bit. What is asserted:
+ * 1. the crash mode, the mode at r + Δr, the settled / never-settled split and the chosen
+ *    point are the reference's (identical);
+ * 2. each point is, bit for bit, the run of the springs tuned at its own speeds v_s
+ *    (p->v_close_m_per_s): only the speeds differ, nothing downstream of them;
+ * 3. the speeds: both v_s and the reference's v_r are near-fixed points of F = G (one round)
+ *    or, for the 2-cycles, F = G∘G; for a contraction with constant L between them
+ *    |v_s − v_r| <= (|F(v_s) − v_s| + |F(v_r) − v_r|) / (1 − L), L measured at the two
+ *    points (|F(v_s) − F(v_r)| / |v_s − v_r|, must be < 1); a settled v_s has
+ *    |G(v_s) − v_s| <= τ;
+ * 4. the peak forces: F̄p,j moves with v_j only through the Cowper–Symonds factor
+ *    1 + (ε̇/D)^(1/q) of Pm,dyn (ε̇ ∝ v_j), whose logarithmic slope is below 1/q, and the
+ *    energy solve passes at most that on, so |ΔF̄p,j| / F̄p,j <= (1/q) |Δv_j| / v_j
+ *    (+ 1e-12 for the root solve's 1e-14 stop). */
 static void test_crush_sweep_identical(void **state)
 {
     (void)state;
@@ -703,18 +744,58 @@ static void test_crush_sweep_identical(void **state)
     aems_lms_result_init(&r);
     static aems_crush_tuned tu;
     static double decel[1 << 14];
-    int unsettled = 0, companions = 0;
+    /* the reference's points, for its choice (rules 1-5 on the reference's values) */
+    aems_sweep_result ref;
+    aems_sweep_result_init(&ref);
+    assert_int_equal(aems_sweep_result_alloc(&ref, res.n_r, res.n_gamma, 1, 1, NULL), AEMS_OK);
+    const double tau = AEMS_CRUSH_TUNE_TOL_M_PER_S;
+    int unsettled = 0, companions = 0, warm = 0;
+    double max_dv = 0.0, max_dfp = 0.0, max_dx1 = 0.0;
     for (size_t i = 0; i < res.n_points; i++) {
         const aems_sweep_point *p = &res.points[i];
+        aems_sweep_point *q_ref = &ref.points[i];
         aems_lms_case c = cfg.base;
         c.r = p->r;
         c.gamma = p->gamma;
+        assert_int_equal(p->status, AEMS_OK);
         reference_tune(s, &r, NULL, &c, &ci, &cfg.crush, &dr_o, &tu);
-        unsettled += tu.iterations == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
-        double v_settled[2] = {tu.v_m_per_s[0], tu.v_m_per_s[1]};
+        int cycle = tu.iterations == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+        unsettled += cycle;
+        warm += p->crush_warm;
+        assert_int_equal(p->crush_rounds == AEMS_CRUSH_TUNE_MAX_ITERATIONS, cycle);
+        double v_r[2] = {tu.v_m_per_s[0], tu.v_m_per_s[1]}, fp_r[2];
+        assert_int_equal(aems_lms_solver_run(s, &tu.lms, &main_o, &r, NULL), AEMS_OK);
+        fp_r[0] = r.tuning.spring[0].fp_N;
+        fp_r[1] = r.tuning.spring[1].fp_N;
+        /* the reference point for the choice */
+        *q_ref = *p;
+        q_ref->metrics = r.metrics;
+        q_ref->k1_crush_frac = r.metrics.d_max_m[0] / tu.lms.spring[0].lc_m;
+        q_ref->impact_loss_rel = r.metrics.impact_loss_J / r.tuning.ke0_J;
+        q_ref->ke_end_rel = r.metrics.ke_end_J / r.tuning.ke0_J;
+        assert_true(r.n_a1 <= sizeof decel / sizeof decel[0]);
+        aems_decel_from_a1(r.a1_m_per_s2, r.n_a1, decel);
+        aems_decel_measures(&cfc, decel, r.n_a1, cfg.cfc_dt_s, cfg.clip_duration_s,
+                            &q_ref->cfc_peak_g, &q_ref->clip3ms_g);
+        assert_int_equal(p->metrics.crash_mode, r.metrics.crash_mode); /* 1. */
+        max_dx1 = fmax(max_dx1, fabs(p->metrics.x1_max_m - r.metrics.x1_max_m) / r.metrics.x1_max_m);
+        if (r.metrics.crash_mode == 1) {
+            aems_lms_case cd = c;
+            cd.r += cfg.rules.dr;
+            static aems_crush_tuned tu_dr;
+            reference_tune(s, &r, v_r, &cd, &ci, &cfg.crush, &dr_o, &tu_dr);
+            assert_int_equal(aems_lms_solver_run(s, &tu_dr.lms, &dr_o, &r, NULL), AEMS_OK);
+            assert_int_equal(p->crash_mode_dr, r.metrics.crash_mode);
+            q_ref->crash_mode_dr = r.metrics.crash_mode;
+            companions++;
+        } else {
+            assert_int_equal(p->crash_mode_dr, 0);
+        }
+        /* 2. the point is the run of its own speeds' springs, bit for bit */
+        const double *v_s = p->v_close_m_per_s;
+        assert_int_equal(aems_crush_tune_springs(&c, &ci, &cfg.crush, v_s, &tu, NULL), AEMS_OK);
         assert_int_equal(aems_lms_solver_run(s, &tu.lms, &main_o, &r, NULL), AEMS_OK);
         const aems_lms_metrics *m = &r.metrics, *q = &p->metrics;
-        assert_int_equal(p->status, AEMS_OK);
         if (!(q->x1_max_m == m->x1_max_m && q->peak_decel_g == m->peak_decel_g &&
               q->d_max_m[0] == m->d_max_m[0] && q->d_max_m[1] == m->d_max_m[1] &&
               q->ke_end_J == m->ke_end_J && q->impact_loss_J == m->impact_loss_J &&
@@ -730,8 +811,6 @@ static void test_crush_sweep_identical(void **state)
             if (!((isnan(q->t_yield_s[j]) && isnan(m->t_yield_s[j])) ||
                   q->t_yield_s[j] == m->t_yield_s[j]))
                 fail_msg("point %zu: t_yield %d", i, j);
-        /* the filtered peak: the same a1 samples */
-        assert_true(r.n_a1 <= sizeof decel / sizeof decel[0]);
         for (size_t k = 0; k < r.n_a1; k++)
             decel[k] = isfinite(r.a1_m_per_s2[k]) ? -r.a1_m_per_s2[k] / AEMS_G_M_PER_S2 : 0.0;
         aems_cfc_pass(&cfc, decel, decel, r.n_a1, 0);
@@ -741,18 +820,42 @@ static void test_crush_sweep_identical(void **state)
             peak = fmax(peak, decel[k]);
         if (!(p->cfc_peak_g == peak))
             fail_msg("point %zu: CFC peak %.17g vs %.17g", i, p->cfc_peak_g, peak);
-        if (m->crash_mode == 1) {
-            c.r += cfg.rules.dr;
-            reference_tune(s, &r, v_settled, &c, &ci, &cfg.crush, &dr_o, &tu);
-            assert_int_equal(aems_lms_solver_run(s, &tu.lms, &dr_o, &r, NULL), AEMS_OK);
-            assert_int_equal(p->crash_mode_dr, r.metrics.crash_mode);
-            companions++;
-        } else {
-            assert_int_equal(p->crash_mode_dr, 0);
+        /* 3. the speeds within what the tolerance allows */
+        double d = dist(v_s, v_r);
+        max_dv = fmax(max_dv, d);
+        if (d > 0.0) {
+            double f_s[2], f_r[2];
+            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_s, cycle, f_s);
+            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_r, cycle, f_r);
+            double lip = dist(f_s, f_r) / d;
+            if (!cycle && !(dist(f_s, v_s) <= tau))
+                fail_msg("point %zu: not settled, |G(v) - v| = %g", i, dist(f_s, v_s));
+            if (!(lip < 1.0 && d <= (dist(f_s, v_s) + dist(f_r, v_r)) / (1.0 - lip)))
+                fail_msg("point %zu (r %g, gamma %g%s): |v_s - v_r| = %g, L %g, residuals %g %g",
+                         i, p->r, p->gamma, cycle ? ", 2-cycle" : "", d, lip, dist(f_s, v_s),
+                         dist(f_r, v_r));
+        }
+        /* 4. the peak forces */
+        for (int j = 0; j < 2; j++) {
+            double rel = fabs(p->fp_N[j] - fp_r[j]) / fp_r[j];
+            max_dfp = fmax(max_dfp, rel);
+            double bound = fabs(v_s[j] - v_r[j]) / (cfg.crush.rate_q * fmin(v_s[j], v_r[j])) + 1e-12;
+            if (!(rel <= bound))
+                fail_msg("point %zu: F̄p,%d differs by %g relative, bound %g", i, j + 1, rel,
+                         bound);
         }
     }
-    assert_int_equal(unsettled, 23); /* the 2-cycles the fast path cuts short */
+    assert_int_equal(unsettled, 23); /* the 2-cycles */
     assert_true(companions > 0);
+    assert_true(warm > 150);         /* the warm start does the work (measured: 181 of 308) */
+    /* 1. the choice */
+    assert_int_equal(aems_sweep_select(&ref, &cfg.rules, NULL), AEMS_OK);
+    assert_true(res.chosen >= 0);
+    assert_int_equal(res.chosen, ref.chosen);
+    assert_int_equal(res.n_feasible, ref.n_feasible);
+    print_message("crush sweep vs reference: %d warm starts, max |dV| %.3g m/s, max dFp/Fp "
+                  "%.3g, max dx1_max/x1_max %.3g\n", warm, max_dv, max_dfp, max_dx1);
+    aems_sweep_result_free(&ref);
     aems_lms_result_free(&r);
     aems_lms_solver_free(s);
     aems_sweep_result_free(&res);

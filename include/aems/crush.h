@@ -262,6 +262,8 @@ int aems_crush_check_verdict(const aems_crush_design_check *c, aems_crush_verdic
 /* ---- the "crush" tuning (spec §2): LMS springs that are their tubes' envelopes ---- */
 
 #define AEMS_CRUSH_TUNE_MAX_ITERATIONS 30
+/* The rounds have settled when no closing speed changes by more than this (m/s). */
+#define AEMS_CRUSH_TUNE_TOL_M_PER_S 1e-6
 
 typedef struct aems_crush_tuned {
     aems_lms_case lms;             /* the case with s_j = F̄p,j / Σ n Pm,dyn from the tubes */
@@ -272,6 +274,10 @@ typedef struct aems_crush_tuned {
     double energy_residual_rel[2]; /* |E_env(F̄p,j) − E_j| / E_j of the root solve */
     int iterations;                /* tune → simulate → V rounds until V settled */
     int converged;                 /* 1 if |ΔV| ≤ 1e-6 m/s within the cap */
+    /* --- additive fields (issue 13 item 5) --- */
+    double v_next_m_per_s[2];      /* closing speeds the last round's run gave (settled: within
+                                    * 1e-6 m/s of v_m_per_s, and closer to the fixed point by
+                                    * the rounds' contraction, ~0.01) */
 } aems_crush_tuned;
 
 /* Solve the region's F̄p,j by bracketing so that the envelope with F̄s,j = Σ n Pm,dyn(t_i) and
@@ -306,6 +312,21 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
                        const aems_column_input *ci,
                        const aems_crush_design_options *o, const aems_lms_options *lo,
                        aems_crush_tuned *out, aems_error *err);
+
+/* The crush-tuned sweep's rounds (issue 13 item 5), the same as aems_crush_tune_on's with two
+ * changes that keep the result within the iteration tolerance of aems_crush_tune_on's:
+ * - v_start non-NULL: a warm start (e.g. speeds extrapolated from the settled neighbouring
+ *   points), its first round run whole, at most warm_rounds (1 .. cap - 1) rounds. Settled
+ *   (out->converged 1): the result, settled from that start. Not settled within warm_rounds:
+ *   AEMS_OK with out->converged 0 and a result not to be used (the caller starts cold: a
+ *   flipping crash mode, a far start).
+ * - v_start NULL: the cold start from V0, but a 2-cycle of the speeds ends when both its
+ *   ends repeat within AEMS_CRUSH_TUNE_TOL_M_PER_S instead of bit for bit (which takes ~2x
+ *   the rounds): the result is the end the cap would give, within the tolerance. */
+int aems_crush_tune_fast(aems_lms_solver *solver, aems_lms_result *scratch,
+                         const double *v_start, int warm_rounds, const aems_lms_case *c,
+                         const aems_column_input *ci, const aems_crush_design_options *o,
+                         const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err);
 
 #ifdef __cplusplus
 }

@@ -155,6 +155,10 @@ typedef struct aems_sweep_point {
     int crash_mode_dr;          /* crash mode at r + dr (rule 1); 0 = not needed or failed */
     unsigned fail_mask;         /* bit k-1 set when rule k fails (all six evaluated) */
     int failed_rule;            /* first failed rule 1..6, AEMS_SWEEP_FEASIBLE, or _RUN_FAILED */
+    /* --- additive fields (issue 13 item 5; 0 in the paper tuning) --- */
+    double v_close_m_per_s[2];  /* crush tuning: closing speeds the point's springs are tuned at */
+    int crush_rounds;           /* crush tuning: rounds of the start that was kept */
+    int crush_warm;             /* crush tuning: 1 if the warm start was kept, 0 the cold one */
 } aems_sweep_point;
 
 /* For each (γ, ρ, V0) row: the smallest r on the grid whose point is CM2 (NAN if none). */

@@ -418,11 +418,18 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
     return rc;
 }
 
-int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
-                       const double *v_start, const aems_lms_case *c,
+/* The closing-speed rounds from v_start. max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS is a
+ * warm start (aems_crush_tune_fast): its first round runs whole and it gives up (converged
+ * 0) after max_rounds rounds, without the 2-cycle rule (a flipping mode is the cold start's
+ * case). A 2-cycle ends when both its ends repeat within cycle_tol (0: bit for bit) and lie
+ * more than 1e3 cycle_tol apart (a mode flip; not an alternating approach to a fixed point,
+ * which ends at the tolerance). */
+static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double *v_start,
+                       int max_rounds, double cycle_tol, const aems_lms_case *c,
                        const aems_column_input *ci, const aems_crush_design_options *o,
                        const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err)
 {
+    const int warm = max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS;
     double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
     double v_before[2] = {NAN, NAN}; /* the speeds the previous round started from */
     /* A round needs the run only until both springs crush (their closing speeds); the
@@ -430,7 +437,8 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
      * when the last two changes of the speeds predict this one settles (they shrink
      * geometrically, by ~0.007 a round on the Table 2 grid); a part run that settles after
      * all is run again whole. Either way each round's speeds, and the result, are those of
-     * whole runs: the part is the same integration, stopped. */
+     * whole runs: the part is the same integration, stopped. A warm start expects to
+     * settle in its first round, so that one runs whole. */
     aems_lms_options whole = *lo, part;
     whole.record_history = 1;
     whole.output_dt_s = 0.0; /* events and end points: the yield is an event */
@@ -438,33 +446,42 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
     part = whole;
     part.a1_dt_s = 0.0;
     part.stop_when_crushing = 1;
-    aems_lms_result *r = scratch;
     int rc = AEMS_OK, ran_whole = 0;
     double dv1 = NAN, dv2 = NAN; /* the changes of the last two rounds */
     out->converged = 0;
-    for (int it = 1; it <= AEMS_CRUSH_TUNE_MAX_ITERATIONS; it++) {
+    for (int it = 1; it <= max_rounds; it++) {
         if ((rc = aems_crush_tune_springs(c, ci, o, v, out, err)))
             return rc;
         out->iterations = it;
-        ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+        ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS ||
+                    (warm && it == 1);
         if ((rc = aems_lms_solver_run(solver, &out->lms, ran_whole ? &whole : &part, r, err)))
             return rc;
         double vn[2] = {v[0], v[1]};
         aems_crush_closing_speeds(r, vn);
+        out->v_next_m_per_s[0] = vn[0];
+        out->v_next_m_per_s[1] = vn[1];
         double dv = fmax(fabs(vn[0] - v[0]), fabs(vn[1] - v[1]));
-        if (dv <= 1e-6) {
+        if (dv <= AEMS_CRUSH_TUNE_TOL_M_PER_S) {
             out->converged = 1;
             break;
         }
-        /* A 2-cycle reached exactly (the crash mode flips between two rounds, issue 13
-         * item 5): this round leads back, bit for bit, to the speeds of the previous one,
-         * so every later round repeats these two. The cap's result is this round's when the
-         * rounds left are even, the next one's when odd: stop there, as the cap would. */
-        if (vn[0] == v_before[0] && vn[1] == v_before[1] &&
-            it < AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
+        if (warm) {
+            if (it == max_rounds)
+                return AEMS_OK; /* not settled: the caller starts cold */
+        } else if (fabs(vn[0] - v_before[0]) <= cycle_tol &&
+                   fabs(vn[1] - v_before[1]) <= cycle_tol && (cycle_tol == 0.0 || dv > 1e3 * cycle_tol) &&
+                   it < AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
+            /* A 2-cycle reached exactly (the crash mode flips between two rounds, issue 13
+             * item 5): this round leads back, bit for bit, to the speeds of the previous
+             * one, so every later round repeats these two. The cap's result is this round's
+             * when the rounds left are even, the next one's when odd: stop there, as the
+             * cap would. */
             if ((AEMS_CRUSH_TUNE_MAX_ITERATIONS - it) % 2) {
                 if ((rc = aems_crush_tune_springs(c, ci, o, vn, out, err)))
                     return rc;
+                out->v_next_m_per_s[0] = v[0]; /* the 2-cycle's other end */
+                out->v_next_m_per_s[1] = v[1];
                 ran_whole = 0;
             }
             out->iterations = AEMS_CRUSH_TUNE_MAX_ITERATIONS;
@@ -480,4 +497,28 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
     if (!ran_whole)
         rc = aems_lms_solver_run(solver, &out->lms, &whole, r, err);
     return rc;
+}
+
+int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
+                       const double *v_start, const aems_lms_case *c,
+                       const aems_column_input *ci, const aems_crush_design_options *o,
+                       const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err)
+{
+    return tune_rounds(solver, scratch, v_start, AEMS_CRUSH_TUNE_MAX_ITERATIONS, 0.0, c, ci, o,
+                       lo, out, err);
+}
+
+int aems_crush_tune_fast(aems_lms_solver *solver, aems_lms_result *scratch,
+                         const double *v_start, int warm_rounds, const aems_lms_case *c,
+                         const aems_column_input *ci, const aems_crush_design_options *o,
+                         const aems_lms_options *lo, aems_crush_tuned *out, aems_error *err)
+{
+    if (!v_start)
+        return tune_rounds(solver, scratch, NULL, AEMS_CRUSH_TUNE_MAX_ITERATIONS,
+                           AEMS_CRUSH_TUNE_TOL_M_PER_S, c, ci, o, lo, out, err);
+    if (warm_rounds < 1)
+        warm_rounds = 1;
+    if (warm_rounds >= AEMS_CRUSH_TUNE_MAX_ITERATIONS)
+        warm_rounds = AEMS_CRUSH_TUNE_MAX_ITERATIONS - 1;
+    return tune_rounds(solver, scratch, v_start, warm_rounds, 0.0, c, ci, o, lo, out, err);
 }

@@ -4,8 +4,10 @@
 
 #include <math.h>
 
-#include "aems/lms.h"
 #include <stdlib.h>
+
+#include "aems/lms.h"
+#include "lms_internal.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -138,7 +140,7 @@ double aems_clip_level(const double *y, size_t n, double dt_s, double duration_s
     size_t ns = n - 1;
     double hi = y[0];
     for (size_t i = 1; i < n; i++)
-        hi = fmax(hi, y[i]);
+        hi = lms_fmax(hi, y[i]);
     size_t m = (size_t)ceil(duration_s / dt_s - 1e-9);
     if (m == 0)
         return hi;
@@ -148,11 +150,11 @@ double aems_clip_level(const double *y, size_t n, double dt_s, double duration_s
     if (!seg)
         return NAN;
     for (size_t i = 0; i < ns; i++)
-        seg[i] = fmin(y[i], y[i + 1]);
+        seg[i] = lms_fmin(y[i], y[i + 1]);
     double lo = kth_largest(seg, ns, m);
     size_t nc = 0;
     for (size_t i = 0; i < ns; i++) {
-        double a = fmin(y[i], y[i + 1]), b = fmax(y[i], y[i + 1]);
+        double a = lms_fmin(y[i], y[i + 1]), b = lms_fmax(y[i], y[i + 1]);
         if (b >= lo) {
             seg[2 * nc] = a;
             seg[2 * nc + 1] = b;
@@ -200,7 +202,7 @@ void aems_decel_measures(const aems_cfc_coeffs *c, double *decel_g, size_t n, do
     aems_cfc_pass(c, decel_g, decel_g, n, 1);
     double peak = -INFINITY;
     for (size_t k = 0; k < n; k++)
-        peak = fmax(peak, decel_g[k]);
+        peak = lms_fmax(peak, decel_g[k]);
     *peak_g = peak;
     *clip_g = aems_clip_level(decel_g, n, dt_s, clip_s);
 }

@@ -72,6 +72,27 @@ typedef struct lms_model {
 typedef void (*lms_event_fn)(void *ctx, double t, int spring, int from, int to, double loss_J,
                              int arrival);
 
+/* fmax and fmin inline, with the results of the x86-64 libm (maxsd/minsd: for ordered
+ * operands x > y ? x : y, so fmax(+0, -0) is -0; the other operand when one is a NaN): gcc
+ * calls libm for fmax/fmin, which cost 6 % of a sweep point in the per-sample loops
+ * (issue 13 item 5). Bitwise the libm's values, so no result changes. */
+static inline double lms_fmax(double x, double y)
+{
+    if (x > y)
+        return x;
+    if (x <= y)
+        return y;
+    return x != x ? y : x;
+}
+static inline double lms_fmin(double x, double y)
+{
+    if (x < y)
+        return x;
+    if (x >= y)
+        return y;
+    return x != x ? y : x;
+}
+
 /* crush delta_j and its rate from the state */
 static inline double lms_delta(int j, const double *y) { return j == 0 ? y[0] - y[1] : y[1]; }
 static inline double lms_delta_dot(int j, const double *y) { return j == 0 ? y[2] - y[3] : y[3]; }

@@ -349,7 +349,7 @@ static int a1_series(run_ctx *rc, double t_hi, const double *y_hi, int inclusive
     const lms_model *m = &rc->s->model;
     const double *r2 = m->A[2], *r3 = m->A[3];
     /* largest |s| of the samples: from the first pending sample to t_hi */
-    double h = t_hi - fmax(rc->t_last, (double)rc->next_a1 * o->a1_dt_s);
+    double h = t_hi - lms_fmax(rc->t_last, (double)rc->next_a1 * o->a1_dt_s);
     h = fabs(h);
     /* d = y^(k+1) / k!: d[0..1] = y^(k)[2..3] / k! (rows 0, 1 of A), d[2..3] from rows 2, 3 */
     double d[4] = {y_hi[2], y_hi[3], 0.0, 0.0}, cf[LMS_SERIES_TERMS];
@@ -358,7 +358,7 @@ static int a1_series(run_ctx *rc, double t_hi, const double *y_hi, int inclusive
     /* term bound T_k = (|y^(k+1)[2]| + |y^(k+1)[3]|) h^k / k!; two consecutive T_k below
      * tol of the largest end the series (two exact zeros mean y^(k) = y^(k+1) = 0). tol is
      * 1e-3 of rtol: the truncation stays well below the error CVODE's state already has. */
-    const double tol = fmax(1e-16, 1e-3 * o->rtol);
+    const double tol = lms_fmax(1e-16, 1e-3 * o->rtol);
     double scale = 1.0, biggest = 0.0; /* h^k */
     int n = 0, small = 0;
     for (;;) {
@@ -385,7 +385,7 @@ static int a1_series(run_ctx *rc, double t_hi, const double *y_hi, int inclusive
         double tk = (double)rc->next_a1 * o->a1_dt_s;
         if (rc->next_a1 >= res->cap_a1 || tk > t_hi || (!inclusive && tk >= t_hi))
             break;
-        double sk = fmin(tk, t_hi) - t_hi, a1 = cf[n - 1];
+        double sk = lms_fmin(tk, t_hi) - t_hi, a1 = cf[n - 1];
         for (int k = n - 2; k >= 0; k--)
             a1 = a1 * sk + cf[k];
         res->a1_m_per_s2[rc->next_a1++] = a1;
@@ -412,7 +412,7 @@ static void series_build(state_series *ss, const lms_model *m, const double *y_h
                          double rtol)
 {
     const double *r2 = m->A[2], *r3 = m->A[3];
-    const double tol = fmax(1e-16, 1e-3 * rtol);
+    const double tol = lms_fmax(1e-16, 1e-3 * rtol);
     double (*d)[4] = ss->d;
     memcpy(d[0], y_hi, sizeof d[0]);
     double scale = 1.0, biggest = 0.0; /* h^k */
@@ -455,10 +455,10 @@ static int state_at(run_ctx *rc, state_series *ss, double tk, double t_hi, const
     if (ss->n == 0)
         series_build(ss, &rc->s->model, y_hi, fabs(t_hi - rc->t_last), rc->o->rtol);
     if (ss->n > 0) {
-        series_eval(ss, fmin(tk, t_hi) - t_hi, N_VGetArrayPointer(yv));
+        series_eval(ss, lms_fmin(tk, t_hi) - t_hi, N_VGetArrayPointer(yv));
         return 0;
     }
-    return rc->in->interp(rc->in->ctx, fmin(tk, t_hi), N_VGetArrayPointer(yv));
+    return rc->in->interp(rc->in->ctx, lms_fmin(tk, t_hi), N_VGetArrayPointer(yv));
 }
 
 /* Emit the uniform samples (history and a1 array) with t_k < t_hi (or <= when inclusive) of

@@ -293,9 +293,9 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
                        m->A[r][3] * ys[j][3] + m->c[r];
     }
     const double tol_s = 4.0 * DBL_EPSILON * (fabs(t) + h) / h;
-    double combo_m2[TL_COMBOS];
-    for (int k = 0; k < TL_COMBOS; k++)
-        combo_m2[k] = step_curvature(tl, TL_COMBO[k]);
+    /* the combinations' bounds, each computed when a live root first needs it (-1: not yet;
+     * the same sums as computing all five up front) */
+    double combo_m2[TL_COMBOS] = {-1.0, -1.0, -1.0, -1.0, -1.0};
     double s_at[LMS_NG], s_min = 2.0;
     for (int i = 0; i < m->n_live; i++) {
         const lms_root *r = &m->roots[i];
@@ -305,8 +305,11 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
         tl->root_evals++;
         double m2 = -1.0;
         for (int k = 0; k < TL_COMBOS && m2 < 0.0; k++)
-            if (!memcmp(r->w, TL_COMBO[k], sizeof r->w))
+            if (!memcmp(r->w, TL_COMBO[k], sizeof r->w)) {
+                if (combo_m2[k] < 0.0)
+                    combo_m2[k] = step_curvature(tl, TL_COMBO[k]);
                 m2 = combo_m2[k];
+            }
         if (m2 < 0.0)
             m2 = step_curvature(tl, r->w);
         s_at[i] = first_crossing(tl, r, (const double (*)[4])ys, (const double (*)[4])yd, m2,

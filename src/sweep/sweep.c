@@ -5,6 +5,7 @@
 #include "aems/sweep.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -80,12 +81,14 @@ typedef struct run_ctx {
     aems_lms_options opts_dr;   /* rule-1 companion: metrics only */
     aems_cfc_coeffs cfc;
     long *companions;           /* per point: 1 if a companion run was made */
+    atomic_size_t points_done;  /* crush tuning: points of the finished chunks */
 } run_ctx;
 
 typedef struct thread_state {
     aems_lms_solver *solver;
     aems_lms_result lms;
     aems_crush_tuned *crush;    /* crush tuning: this thread's tuned springs */
+    int warm_kept;              /* crush tuning: the last point's warm start was kept */
     double *decel;              /* filtered deceleration in g, cap entries */
     size_t cap;
 } thread_state;
@@ -169,7 +172,7 @@ static void point_case(const run_ctx *x, size_t i, aems_lms_case *c, size_t *ir)
  * its tubes' envelopes (closing speeds iterated with LMS runs on the thread's solver, with
  * the options o plus the events); the last of those runs is the run of the tuned case, so
  * it is not repeated (the history of events changes no metric, no a1 sample: the steps are
- * the same, tests/test_crush.c compares the points with a tune-then-run sweep bit for bit). */
+ * the same, tests/test_crush.c compares the points with a tune-then-run sweep). */
 static int run_case(const run_ctx *x, thread_state *t, const double *v_start,
                     const aems_lms_options *o, aems_lms_case *cs, aems_error *e)
 {
@@ -182,12 +185,100 @@ static int run_case(const run_ctx *x, thread_state *t, const double *v_start,
     return rc;
 }
 
+/* The settled closing speeds of the points before this one in its chunk of a γ row (crush
+ * tuning), all of one crash mode: the warm start of the next point's rounds. */
+#define WARM_KEEP 3
+typedef struct warm_state {
+    int n;                 /* points kept (0: the next point starts cold) */
+    int mode;              /* their crash mode */
+    double r[WARM_KEEP];   /* [0] the latest */
+    double v[WARM_KEEP][2];
+} warm_state;
+
+/* The warm start's rounds before it gives up for a cold start: from a start within ~1e-2
+ * m/s of the settled speeds the rounds (contracting by ~0.007 each) settle in 3. */
+#define WARM_ROUNDS 3
+
+/* The start at r: the Lagrange polynomial through the kept points' speeds, extrapolated
+ * (equal steps: 2 v1 - v2, 3 v1 - 3 v2 + v3), so a smooth row starts within the
+ * iteration tolerance of the settled speeds. */
+static void warm_guess(const warm_state *w, double r, double v[2])
+{
+    v[0] = v[1] = 0.0;
+    for (int a = 0; a < w->n; a++) {
+        double l = 1.0;
+        for (int b = 0; b < w->n; b++)
+            if (b != a)
+                l *= (r - w->r[b]) / (w->r[a] - w->r[b]);
+        v[0] += l * w->v[a][0];
+        v[1] += l * w->v[a][1];
+    }
+}
+
+/* The crush-tuned run of point case cs (r = cs->r). With points kept in w, first a warm
+ * start from their extrapolated speeds; it is kept when it settles within WARM_ROUNDS rounds
+ * on the kept points' crash mode. Otherwise, or without w, the cold start from V0 (what a
+ * tune-then-run of the point alone gives, bit for bit): near a crash-mode change, where the
+ * two modes could each have a settled state, the point is the cold start's. A warm result
+ * differs from the cold one within the iteration tolerance (|ΔV| <= 1e-6 m/s at either
+ * end; tests/test_crush.c, docs/sweep.md). */
+static int run_crush_point(const run_ctx *x, thread_state *t, const warm_state *w,
+                           aems_lms_case *cs, aems_error *e)
+{
+    t->warm_kept = 0;
+    if (w && w->n > 0) {
+        double v[2];
+        warm_guess(w, cs->r, v);
+        if (isfinite(v[0]) && isfinite(v[1]) && v[0] > 0.0 && v[1] > 0.0) {
+            int rc = aems_crush_tune_fast(t->solver, &t->lms, v, WARM_ROUNDS, cs,
+                                          x->cfg->crush_columns, &x->cfg->crush, &x->opts,
+                                          t->crush, e);
+            if (rc == AEMS_ENOMEM)
+                return rc;
+            if (rc == AEMS_OK && t->crush->converged &&
+                t->lms.metrics.crash_mode == w->mode) {
+                *cs = t->crush->lms;
+                t->warm_kept = 1;
+                return AEMS_OK;
+            }
+            aems_error_clear(e);
+        }
+    }
+    int rc = aems_crush_tune_fast(t->solver, &t->lms, NULL, 0, cs, x->cfg->crush_columns,
+                                  &x->cfg->crush, &x->opts, t->crush, e);
+    if (rc == AEMS_OK)
+        *cs = t->crush->lms;
+    return rc;
+}
+
+/* Keep point p (just run) for the warm start of the next one: settled points of one crash
+ * mode in a row; anything else (failed, not settled, a mode change) starts over. */
+static void warm_keep(warm_state *w, const aems_sweep_point *p, const aems_crush_tuned *tu)
+{
+    if (p->status != AEMS_OK || !tu->converged) {
+        w->n = 0;
+        return;
+    }
+    if (w->n > 0 && w->mode != p->metrics.crash_mode)
+        w->n = 0;
+    for (int a = (w->n < WARM_KEEP ? w->n : WARM_KEEP - 1); a > 0; a--) {
+        w->r[a] = w->r[a - 1];
+        w->v[a][0] = w->v[a - 1][0];
+        w->v[a][1] = w->v[a - 1][1];
+    }
+    w->r[0] = p->r;
+    w->v[0][0] = tu->v_next_m_per_s[0]; /* closer to the fixed point than v_m_per_s */
+    w->v[0][1] = tu->v_next_m_per_s[1];
+    w->mode = p->metrics.crash_mode;
+    if (w->n < WARM_KEEP)
+        w->n++;
+}
+
 /* Simulate point i and fill its row. A failed LMS run is recorded in the row (status and,
  * for the lowest such index, its message later); only out-of-memory is fatal. */
-static int run_point(void *state, size_t i, void *c, aems_error *err)
+static int run_point_warm(run_ctx *x, thread_state *t, size_t i, warm_state *w,
+                          aems_error *err)
 {
-    run_ctx *x = c;
-    thread_state *t = state;
     aems_sweep_point *p = &x->res->points[i];
     aems_lms_case cs;
     size_t ir;
@@ -200,11 +291,14 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
     p->cfc_peak_g = p->clip3ms_g = NAN;
     aems_error e;
     aems_error_clear(&e);
-    int rc = run_case(x, t, NULL, &x->opts, &cs, &e);
+    int rc = x->cfg->crush_columns ? run_crush_point(x, t, w, &cs, &e)
+                                   : run_case(x, t, NULL, &x->opts, &cs, &e);
     if (rc == AEMS_ENOMEM)
         return aems_error_set(err, rc, "%s", e.message);
     if (rc != AEMS_OK) {
         p->status = rc;
+        if (w)
+            w->n = 0;
         return AEMS_OK;
     }
     p->status = AEMS_OK;
@@ -216,6 +310,14 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
     p->k1_crush_frac = p->metrics.d_max_m[0] / cs.spring[0].lc_m;
     p->impact_loss_rel = p->metrics.impact_loss_J / p->ke0_J;
     p->ke_end_rel = p->metrics.ke_end_J / p->ke0_J;
+    if (x->cfg->crush_columns) {
+        p->v_close_m_per_s[0] = t->crush->v_m_per_s[0];
+        p->v_close_m_per_s[1] = t->crush->v_m_per_s[1];
+        p->crush_rounds = t->crush->iterations;
+        p->crush_warm = t->warm_kept;
+        if (w)
+            warm_keep(w, p, t->crush);
+    }
     rc = filtered_measures(x, t, p, err);
     if (rc != AEMS_OK)
         return rc;
@@ -235,6 +337,42 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
         x->companions[i] = 1;
     }
     return AEMS_OK;
+}
+
+/* Pool task of the paper tuning: point i. */
+static int run_point(void *state, size_t i, void *c, aems_error *err)
+{
+    return run_point_warm(c, state, i, NULL, err);
+}
+
+/* Pool task of the crush tuning: chunk k, up to WARM_CHUNK consecutive r values of one γ
+ * (ρ, V0) row run in order, each warm-started from the ones before it. The chunks are fixed
+ * by the grid alone, so the points do not depend on the threads. */
+#define WARM_CHUNK 32
+static int run_chunk(void *state, size_t k, void *c, aems_error *err)
+{
+    run_ctx *x = c;
+    size_t per_row = (x->r.n + WARM_CHUNK - 1) / WARM_CHUNK;
+    size_t row = k / per_row, ir0 = (k % per_row) * WARM_CHUNK;
+    size_t ir1 = ir0 + WARM_CHUNK < x->r.n ? ir0 + WARM_CHUNK : x->r.n;
+    warm_state w;
+    w.n = 0;
+    for (size_t ir = ir0; ir < ir1; ir++) {
+        int rc = run_point_warm(x, state, row * x->r.n + ir, &w, err);
+        if (rc != AEMS_OK)
+            return rc;
+    }
+    atomic_fetch_add(&x->points_done, ir1 - ir0);
+    return AEMS_OK;
+}
+
+/* Progress of the chunked run in points, not chunks. */
+static void chunk_progress(size_t done, size_t total, void *user)
+{
+    (void)done;
+    (void)total;
+    run_ctx *x = user;
+    x->cfg->progress(atomic_load(&x->points_done), x->res->n_points, x->cfg->progress_user);
 }
 
 static double now_s(void)
@@ -383,11 +521,21 @@ int aems_sweep_run(const aems_sweep_config *cfg, aems_sweep_result *res, aems_er
         return aems_error_set(err, AEMS_ENOMEM, "sweep: out of memory");
     }
     const aems_pool_ops ops = {thread_init, thread_fini, run_point};
+    const aems_pool_ops chunk_ops = {thread_init, thread_fini, run_chunk};
     double t0 = now_s();
-    rc = aems_pool_run(res->n_points, cfg->threads, &ops, &x, cfg->progress,
-                       cfg->progress_user, err);
+    if (cfg->crush_columns) {
+        size_t n_chunks = (x.r.n + WARM_CHUNK - 1) / WARM_CHUNK * (res->n_points / x.r.n);
+        atomic_init(&x.points_done, 0);
+        rc = aems_pool_run(n_chunks, cfg->threads, &chunk_ops, &x,
+                           cfg->progress ? chunk_progress : NULL, &x, err);
+    } else {
+        rc = aems_pool_run(res->n_points, cfg->threads, &ops, &x, cfg->progress,
+                           cfg->progress_user, err);
+    }
     res->elapsed_s = now_s() - t0;
-    res->threads_used = aems_pool_threads(cfg->threads, res->n_points);
+    res->threads_used = aems_pool_threads(
+        cfg->threads, cfg->crush_columns ? (x.r.n + WARM_CHUNK - 1) / WARM_CHUNK * (res->n_points / x.r.n)
+                                         : res->n_points);
     res->method = cfg->lms.method;
     res->rtol = cfg->lms.rtol;
     if (rc != AEMS_OK) {
