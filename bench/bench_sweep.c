@@ -1,16 +1,19 @@
-/* bench_sweep.c — throughput of the AEMS sweep (issue 5, item 5): a grid of about N points
- * (default 10^6) over r 0.3..3.0 and γ 0.6..1.6 on the Table 2 case, run on 1 and 2
- * threads, printing points/s and the 2-thread speed-up; then where the time of one point
- * goes (LMS run with the uniform a1 samples, LMS run metrics-only, CFC 60 + 3 ms clip),
- * as medians of thread CPU time over 2000 points, at the default rtol and at 1e-6. The
+/* bench_sweep.c — throughput of the AEMS sweep (issue 5 item 5, issue 13 item 5): on the
+ * Table 2 case, the r axis of the 10^6-point grid (r 0.3..3.0 in steps of 0.1/37, 1000
+ * values) times N/1000 of its γ rows (0.6..1.6 evenly), run on 1 and 2 threads, printing
+ * points/s, CPU per point and the time 10^6 points would take, for both spring tunings:
+ * paper (F̄s = F̄p/s) and crush (each point's springs the envelopes of the Table 5 members,
+ * issue 13: a root solve per region and closing-speed rounds per point, warm-started along
+ * the row). Whole rows of the 10^6 grid are run because the crush tuning's warm start works
+ * along r: its cost per point depends on the r step, not on how many γ rows there are.
+ * Then where the time of one point goes (LMS run with the uniform a1 samples, LMS run
+ * metrics-only, CFC 60 + 3 ms clip), as medians of thread CPU time over 2000 points. The
  * sweep lines give wall time and process CPU time: on a shared machine the CPU figure is
- * what dedicated cores would do. Both spring tunings are timed: paper (F̄s = F̄p/s) and crush
- * (each point's springs the envelopes of the Table 5 members, issue 13: a root solve per
- * region and a few LMS runs per point), as whole sweeps and as the medians of one point.
+ * what dedicated cores would do.
  *
- * usage: build/bench/bench_sweep [N [THREADS...]]   e.g. bench_sweep 20000 1 2
- * The r step is 0.1/k so that r + Δr (Δr = 0.1) is a grid point and rule 1 needs no
- * companion run except in the last 0.1 of r. */
+ * usage: build/bench/bench_sweep [N [THREADS...]]   e.g. bench_sweep 20000 2
+ * r + Δr (Δr = 0.1) is a grid point, so rule 1 needs no companion run except in the last
+ * 0.1 of r. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -182,7 +185,8 @@ static int crush_breakdown(size_t samples)
     if (ok) {
         double mp = median(tp, ok), mc = median(tc, ok);
         printf("one point, thread CPU time (median of %zu): paper tuning (LMS run + a1) %.1f us, "
-               "crush tuning (root solves, rounds, the point's run) %.1f us = %.2f x paper; "
+               "crush tuning from a cold start (root solves, rounds, the point's run) %.1f us = "
+               "%.2f x paper; "
                "rounds %.2f on average, %zu settled\n",
                ok, 1e6 * mp, 1e6 * mc, mc / mp, rounds / (double)ok, settled);
     }
@@ -206,9 +210,8 @@ int main(int argc, char **argv)
         for (int i = 2; i < argc && n_threads < 8; i++)
             threads[n_threads++] = atoi(argv[i]);
     }
-    /* r step 0.1/k (n_r = 27k + 1), gamma filling the rest of the target */
-    double k = fmax(1.0, round((sqrt(n_target) - 1.0) / 27.0));
-    double n_r = 27.0 * k + 1.0, n_g = fmax(2.0, round(n_target / n_r));
+    /* the 10^6 grid's r axis (step 0.1/37: 1000 values), N/1000 of its gamma rows */
+    double k = 37.0, n_r = 27.0 * k + 1.0, n_g = fmax(2.0, round(n_target / n_r));
     aems_sweep_config cfg;
     aems_error err;
     aems_sweep_config_default(&cfg);
@@ -217,8 +220,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_sweep: %s\n", err.message);
         return 3;
     }
-    printf("bench_sweep: %zu r (step %.6g) x %zu gamma (step %.6g) = %zu points, Table 2 "
-           "case, t_end 0.1 s, CFC 60 at 10 kHz\n",
+    printf("bench_sweep: %zu r (step %.6g, the 10^6 grid's) x %zu gamma (step %.6g) = %zu "
+           "points, Table 2 case, t_end 0.1 s, CFC 60 at 10 kHz\n",
            cfg.r.n, 0.1 / k, cfg.gamma.n, 1.0 / (n_g - 1.0), cfg.r.n * cfg.gamma.n);
     static aems_column_input crush_columns;
     aems_column_input_validation(&crush_columns);
@@ -249,6 +252,16 @@ int main(int argc, char **argv)
         if (res.chosen >= 0)
             printf("  chosen r %.6g gamma %.6g (%.4g g)\n", res.points[res.chosen].r,
                    res.points[res.chosen].gamma, res.points[res.chosen].metrics.peak_decel_g);
+        if (tu) {
+            size_t warm = 0, cycles = 0, rounds = 0;
+            for (size_t i = 0; i < res.n_points; i++) {
+                warm += (size_t)res.points[i].crush_warm;
+                cycles += res.points[i].crush_rounds == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
+                rounds += res.points[i].crush_warm ? (size_t)res.points[i].crush_rounds : 0;
+            }
+            printf("  crush starts: %zu warm (%.2f rounds each), %zu cold, %zu of them 2-cycles\n",
+                   warm, warm ? (double)rounds / (double)warm : 0.0, res.n_points - warm, cycles);
+        }
         aems_sweep_result_free(&res);
     }
     }

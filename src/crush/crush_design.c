@@ -438,7 +438,8 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
      * geometrically, by ~0.007 a round on the Table 2 grid); a part run that settles after
      * all is run again whole. Either way each round's speeds, and the result, are those of
      * whole runs: the part is the same integration, stopped. A warm start expects to
-     * settle in its first round, so that one runs whole. */
+     * settle in its first round, so that one runs whole, and a later one after a change
+     * of at most 3e-5 m/s (the rounds contract by 0.007-0.03: the next is <= 1e-6). */
     aems_lms_options whole = *lo, part;
     whole.record_history = 1;
     whole.output_dt_s = 0.0; /* events and end points: the yield is an event */
@@ -454,7 +455,7 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
             return rc;
         out->iterations = it;
         ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS ||
-                    (warm && it == 1);
+                    (warm && (it == 1 || dv1 <= 3e-5));
         if ((rc = aems_lms_solver_run(solver, &out->lms, ran_whole ? &whole : &part, r, err)))
             return rc;
         double vn[2] = {v[0], v[1]};

@@ -55,9 +55,12 @@ void aems_cfc_pass(const aems_cfc_coeffs *c, const double *x, double *y, size_t 
     ptrdiff_t step = backward ? -1 : 1;
     ptrdiff_t i = backward ? (ptrdiff_t)n - 1 : 0;
     double x1 = x[i], x2 = x[i], y1 = x[i], y2 = x[i];
+    /* the coefficients in locals: y may alias c for all the compiler knows, which would
+     * reload them at every sample (the same products and sums either way) */
+    const double a0 = c->a0, a1 = c->a1, a2 = c->a2, b1 = c->b1, b2 = c->b2;
     for (size_t k = 0; k < n; k++, i += step) {
         double xi = x[i];
-        double yi = c->a0 * xi + c->a1 * x1 + c->a2 * x2 + c->b1 * y1 + c->b2 * y2;
+        double yi = a0 * xi + a1 * x1 + a2 * x2 + b1 * y1 + b2 * y2;
         x2 = x1;
         x1 = xi;
         y2 = y1;

@@ -348,7 +348,7 @@ static int run_point(void *state, size_t i, void *c, aems_error *err)
 /* Pool task of the crush tuning: chunk k, up to WARM_CHUNK consecutive r values of one γ
  * (ρ, V0) row run in order, each warm-started from the ones before it. The chunks are fixed
  * by the grid alone, so the points do not depend on the threads. */
-#define WARM_CHUNK 32
+#define WARM_CHUNK 128
 static int run_chunk(void *state, size_t k, void *c, aems_error *err)
 {
     run_ctx *x = c;
