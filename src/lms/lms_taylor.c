@@ -201,6 +201,29 @@ static double scan_interval(const root_poly *q, double sa, double fa, double da,
 static const double TL_COMBO[TL_COMBOS][4] = {
     {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
 
+/* step_curvature of combination c of TL_COMBO, with its dot product written out: 1 e0 − 1 e1
+ * + 0 e2 + 0 e3 is e0 − e1 for finite terms (a zero product only adds a signed zero, which
+ * fabs drops), so the same bound as the general sum, bit for bit, at a third of the work
+ * (this bound is ~10 % of a sweep point). */
+#define TL_CURVATURE_SUM(expr)                                   \
+    for (int k = 2; k < tl->n; k++) {                            \
+        const double *e = tl->e[k];                              \
+        v += (double)k * (double)(k - 1) * fabs(expr);           \
+    }
+static double combo_curvature(const lms_taylor *tl, int c)
+{
+    double v = 0.0;
+    switch (c) {
+    case 0: TL_CURVATURE_SUM(e[0] - e[1]) break;
+    case 1: TL_CURVATURE_SUM(e[1]) break;
+    case 2: TL_CURVATURE_SUM(e[2] - e[3]) break;
+    case 3: TL_CURVATURE_SUM(e[3]) break;
+    default: TL_CURVATURE_SUM(e[2]) break;
+    }
+    return v;
+}
+#undef TL_CURVATURE_SUM
+
 /* sum over k >= 2 of k (k - 1) |w . e_k|: a bound of |F''| on the whole step */
 static double step_curvature(const lms_taylor *tl, const double *w)
 {
@@ -307,7 +330,7 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
         for (int k = 0; k < TL_COMBOS && m2 < 0.0; k++)
             if (!memcmp(r->w, TL_COMBO[k], sizeof r->w)) {
                 if (combo_m2[k] < 0.0)
-                    combo_m2[k] = step_curvature(tl, TL_COMBO[k]);
+                    combo_m2[k] = combo_curvature(tl, k);
                 m2 = combo_m2[k];
             }
         if (m2 < 0.0)
