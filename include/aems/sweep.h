@@ -107,7 +107,10 @@ typedef struct aems_sweep_config {
     void *progress_user;
     /* --- additive fields (issue 13) --- */
     const aems_column_input *crush_columns; /* non-NULL: crush tuning, each point's springs
-                                             * the envelopes of these members (caller-owned) */
+                                             * the envelopes of these members (caller-owned);
+                                             * a γ row's points run in fixed chunks of 128 r
+                                             * values, each warm-started from the points
+                                             * before it (docs/crush-model.md, "Speed") */
     aems_crush_design_options crush;        /* its settings (aems_crush_design_options_default) */
     /* --- additive fields (issue 14) --- */
     double olc_cfc_class;      /* SAE J211 class of the OLC's pulse (default 180, TB 027; 60

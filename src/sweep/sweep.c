@@ -1,7 +1,9 @@
 /* sweep.c — the AEMS sweep runner (include/aems/sweep.h): every grid point simulated with
  * the LMS stage on a pool of threads (each with its own aems_lms_solver and buffers), the
  * payload deceleration filtered with SAE J211 CFC 60 and clipped at 3 ms, the rule-1
- * companion run at r + Δr when that r is not on the grid, then the selection. */
+ * companion run at r + Δr when that r is not on the grid, then the selection. In the crush
+ * tuning the pool runs chunks of a γ row in order, each point warm-started (issue 13
+ * item 5). */
 #include "aems/sweep.h"
 
 #include <math.h>
