@@ -66,4 +66,5 @@ def main():
     print(f"png_check: {w}x{h}, {100 * frac:.1f} % non-background, {len(colours)} colours")
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -89,6 +89,62 @@ def check_plot_axes(svg):
     assert len(labels) == 2 and all("(" in x and ")" in x for x in labels), labels
 
 
+def check_layout(plots, tables, mass):
+    """The FE layout picture and its table (issue 14 item 5): three views of every part, a
+    legend entry per part in the part's colour, and the parts' masses adding up to the
+    structure of the mass balance; each member's mass is the Members table's (one source)."""
+    assert "fe-layout" in plots, "no FE layout picture"
+    svg = plots["fe-layout"]
+    rows = tables["table-layout"].findall(f"{H}tbody/{H}tr")
+    parts = rows[:-1]
+    assert [r[0].text for r in parts] == ["1", "2", "3", "4", "5"], [r[0].text for r in parts]
+    assert [r[2].text for r in parts] == ["k2p", "k1p", "k2pp", "k1ppp", "bumper (rigid)"]
+    groups = [g for g in svg.iter(S + "g") if g.get("class") == "part"]
+    for view in ("top", "side", "front"):
+        pids = sorted(int(g.get("data-pid")) for g in groups if g.get("data-view") == view)
+        assert pids == [1, 2, 3, 4, 5], (view, pids)
+    legend = {r.get("data-pid"): r.get("fill") for r in svg.iter(S + "rect") if r.get("class") == "legend"}
+    for g in groups:
+        ext = [r for r in g.iter(S + "rect") if r.get("class") == "part-extent"][0]
+        assert ext.get("fill") == legend[g.get("data-pid")], g.get("data-pid")
+    assert len(set(legend.values())) == 5, "one colour per part"
+    members = {r[0].text: float(r[14].text) for r in tables["table-members"].findall(f"{H}tbody/{H}tr")}
+    total = 0.0
+    for r in parts:
+        m = float(r[6].text)
+        total += m
+        if r[2].text in members:  # one instance of each member here (count 1)
+            assert r[6].text == "%.3f" % members[r[2].text], (r[2].text, m, members[r[2].text])
+    shells = float(mass["shells of region 1"]) + float(mass["shells of region 2"])
+    member_sum = sum(float(r[6].text) for r in parts if r[2].text != "bumper (rigid)")
+    assert abs(member_sum - shells) < 0.0025, (member_sum, shells)
+    assert abs(total - float(mass["structure"])) < 0.003, (total, mass["structure"])
+    assert rows[-1][6].text == "10.931 (structure 10.931)", rows[-1][6].text
+
+
+def check_maps(plots, summary):
+    """The raw and CFC 60 peak maps (issue 14 item 7): each a colour bar with 1-2-5 ticks
+    inside the range of its cells, the viridis ends at the bar's ends, rule 5's limit on the
+    CFC map's bar."""
+    for mid in ("map-peak-decel", "map-peak-decel-cfc"):
+        svg = plots[mid]
+        vals = [float(re.search(r": ([-\d.e+]+)$", c.find(S + "title").text).group(1))
+                for c in svg.iter(S + "rect") if c.get("class") == "cell"]
+        ticks = [float(t.get("data-value")) for t in svg.iter(S + "text") if t.get("class") == "cbar-label"]
+        assert len(ticks) >= 3, (mid, ticks)
+        steps = {round(b - a, 9) for a, b in zip(ticks, ticks[1:])}
+        assert len(steps) == 1, (mid, ticks)
+        step = steps.pop()
+        assert re.fullmatch(r"[125]0*(\.0)?|0\.0*[125]", repr(step)), (mid, step)
+        assert min(vals) - 1e-9 <= ticks[0] < min(vals) + step, (mid, ticks[0], min(vals))
+        assert max(vals) - step < ticks[-1] <= max(vals) + 1e-9, (mid, ticks[-1], max(vals))
+        bar = [r for r in svg.iter(S + "rect") if r.get("class") == "cbar"]
+        assert bar[0].get("fill") != bar[-1].get("fill"), mid
+    lim = [l for l in plots["map-peak-decel-cfc"].iter(S + "line") if l.get("class") == "cbar-limit"]
+    assert len(lim) == 1, "rule 5's limit on the CFC 60 map's colour bar"
+    assert any(t.text == "rule 5: 30 g" for t in plots["map-peak-decel-cfc"].iter(S + "text"))
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         summary, states, root = run([], os.path.join(tmp, "v"))
@@ -139,7 +195,16 @@ def main():
         if states["mesh"] == "done":
             ms = {r[0].text: r[1].text for r in tables["table-mass"].findall(f"{H}tbody/{H}tr")}
             assert ms["FE total"] == "1025.000", ms
+        if states["mesh"] == "done":
+            check_layout(svgs(root), tables, ms)
         md = open(os.path.join(tmp, "v", "report.md"), encoding="utf-8").read()
+        if states["mesh"] == "done":
+            # the layout in report.md: the parts table and the views in characters
+            assert "## FE parts (PID → member → t → mass" in md
+            assert "| 2 | k1p | k1p | 1 | 1.50 | 1680 | 1.953 |" in md
+            sketch = md[md.index("```text"):]
+            assert "top view from above" in sketch and "end view" in sketch
+            assert all(c in sketch for c in "12345"), "every PID drawn in the sketch"
         for t in ("## Members (eqs. 16–23)", "## Critical-load matching (eq. 24)",
                   "## FE mass balance (paper Table 3)", "| k1ppp |", "| matching verdict | PASS |"):
             assert t in md, t
@@ -154,12 +219,17 @@ def main():
         if states["simulate"] == "done":
             check_legends(root)  # x1 ran behind the legend at 75-100 ms here
         if states["sweep"] == "done":
-            for mid in ("map-peak-decel", "map-crash-mode"):
+            for mid in ("map-peak-decel", "map-peak-decel-cfc", "map-crash-mode"):
                 assert mid in plots, mid
-                cells = [r for r in plots[mid].iter(S + "rect") if r.get("class") == "cell"]
+                cells = [r for r in plots[mid].iter(S + "rect")
+                         if r.get("class") in ("cell", "cell nodata")]
                 assert len(cells) == 28 * 11, len(cells)
                 assert len([c for c in plots[mid].iter(S + "circle") if c.get("class") == "chosen"]) == 1
+                # issue 14 item 7: the runner-up (r 1.5, γ 1.2, next to the chosen 1.6) marked
+                ru = [c for c in plots[mid].iter(S + "rect") if c.get("class") == "runner-up"]
+                assert len(ru) == 1, mid
                 check_plot_axes(plots[mid])
+            check_maps(plots, summary)
         else:
             assert states["sweep"] == "missing", states
             assert "map-peak-decel" not in plots

@@ -47,6 +47,16 @@ static xmlNodePtr find(xmlNodePtr n, const char *name, const char *cls)
     return NULL;
 }
 
+/* The attribute `name` of n is `want`. */
+static void assert_prop(xmlNodePtr n, const char *name, const char *want)
+{
+    assert_non_null(n);
+    xmlChar *v = xmlGetProp(n, (const xmlChar *)name);
+    assert_non_null(v);
+    assert_string_equal((const char *)v, want);
+    xmlFree(v);
+}
+
 static void test_line_plot(void **state)
 {
     (void)state;
@@ -73,15 +83,9 @@ static void test_line_plot(void **state)
     assert_non_null(strstr((const char *)d, "L624.00 32.00"));
     assert_non_null(strstr((const char *)d, "L348.00 170.00")); /* the middle point (5, 5) */
     xmlFree(d);
-    xmlNodePtr lim = find(svg, "line", "limit");
-    xmlChar *y = xmlGetProp(lim, (const xmlChar *)"y1");
-    assert_string_equal((const char *)y, "170.00");
-    xmlFree(y);
+    assert_prop(find(svg, "line", "limit"), "y1", "170.00");
     /* the top-left corner is free of the diagonal: the legend goes there, the range stays */
-    xmlNodePtr box = find(svg, "rect", "legend-box");
-    xmlChar *bx = xmlGetProp(box, (const xmlChar *)"x");
-    assert_string_equal((const char *)bx, "76.00");
-    xmlFree(bx);
+    assert_prop(find(svg, "rect", "legend-box"), "x", "76.00");
     xmlFreeNode(svg);
 
     /* an X of two diagonals and a limit line across the middle cover every corner: the axis
@@ -175,12 +179,111 @@ static void test_extreme_ranges(void **state)
     alarm(0);
 }
 
+/* sRGB "#rrggbb" to CIE L* (D65): linearise each channel, Y = 0.2126 R + 0.7152 G + 0.0722 B,
+ * L* = 116 Y^(1/3) - 16 (Y > 0.008856). */
+static double lightness(const char *hex)
+{
+    unsigned c[3];
+    assert_int_equal(sscanf(hex, "#%2x%2x%2x", &c[0], &c[1], &c[2]), 3);
+    double lin[3];
+    for (int i = 0; i < 3; i++) {
+        double v = c[i] / 255.0;
+        lin[i] = v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
+    }
+    double y = 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2];
+    return y > 0.008856 ? 116.0 * cbrt(y) - 16.0 : 903.3 * y;
+}
+
+/* The maps' colour scale has no false ridge: its lightness rises strictly from t = 0 to 1
+ * (viridis: #440154, L* 15.6, to #fde725, L* 91.2); the old blue-yellow-red ramp peaked at
+ * its middle (L* 89 at #fee08b against 51 at its red end) and fails this. */
+static void test_colour_scale_monotone(void **state)
+{
+    (void)state;
+    char c[16];
+    aems_svg_colour(0.0, c, sizeof c);
+    assert_string_equal(c, "#440154");
+    aems_svg_colour(1.0, c, sizeof c);
+    assert_string_equal(c, "#fde725");
+    aems_svg_colour(0.5, c, sizeof c);
+    assert_string_equal(c, "#21918c");
+    double prev = -1;
+    for (int k = 0; k <= 100; k++) {
+        aems_svg_colour(k / 100.0, c, sizeof c);
+        double l = lightness(c);
+        if (!(l > prev))
+            fail_msg("lightness falls at t = %.2f: %.2f after %.2f (%s)", k / 100.0, l, prev, c);
+        prev = l;
+    }
+}
+
+/* Colour-bar ticks, by hand: [11, 26.4] g: half-range 7.7, /2.5 = 3.08 -> step 2 -> 12, 14,
+ * .. 26 (8 ticks; 10 and 28 fall outside); [0, 1]: step 0.2 -> 0, 0.2, .. 1; one value: one
+ * tick; a NaN range: none. */
+static void test_colorbar_ticks(void **state)
+{
+    (void)state;
+    double v[32];
+    size_t n = aems_svg_colorbar_ticks(11.0, 26.4, v, 32);
+    assert_int_equal(n, 8);
+    for (size_t k = 0; k < n; k++)
+        assert_true(fabs(v[k] - (12.0 + 2.0 * (double)k)) < 1e-12);
+    n = aems_svg_colorbar_ticks(0.0, 1.0, v, 32);
+    assert_int_equal(n, 6);
+    assert_true(fabs(v[3] - 0.6) < 1e-12);
+    assert_int_equal(aems_svg_colorbar_ticks(5.0, 5.0, v, 32), 1);
+    assert_true(v[0] == 5.0);
+    assert_int_equal(aems_svg_colorbar_ticks(NAN, 1.0, v, 32), 0);
+}
+
+/* A continuous map: a failed point is a grey "nodata" cell with the "no value" swatch, the
+ * runner-up a square, the colour bar's tick labels the hand-worked values, the lowest value
+ * the scale's start, a rule's limit across the bar where it lies. */
+static void test_map_colour_bar(void **state)
+{
+    (void)state;
+    double xs[3] = {1.0, 2.0, 3.0}, ys[2] = {0.5, 1.5};
+    double v[6] = {11.0, 14.0, NAN, 20.0, 26.4, 18.0};
+    aems_plot_map m = {.id = "map-c", .title = "C", .xlabel = "r", .ylabel = "g", .nx = 3,
+                       .ny = 2, .x = xs, .y = ys, .value = v, .value_label = "peak (g)",
+                       .mark_ix = 0, .mark_iy = 0, .has_mark2 = 1, .mark2_ix = 1,
+                       .mark2_iy = 0};
+    xmlNodePtr svg = aems_svg_map(&m);
+    assert_non_null(svg);
+    assert_int_equal(count(svg, "rect", "cell"), 5);
+    assert_int_equal(count(svg, "rect", "cell nodata"), 1);
+    assert_int_equal(count(svg, "rect", "legend nodata"), 1);
+    assert_int_equal(count(svg, "circle", "chosen"), 1);
+    assert_int_equal(count(svg, "rect", "runner-up"), 1);
+    assert_int_equal(count(svg, "rect", "cbar"), 32);
+    assert_int_equal(count(svg, "line", "cbar-tick"), 8);
+    assert_prop(find(svg, "text", "cbar-label"), "data-value", "12");
+    /* the lowest cell (11 g) is the scale's start */
+    assert_prop(find(svg, "rect", "cell"), "fill", "#440154");
+    xmlFreeNode(svg);
+    /* a limit inside the range is drawn across the bar, one outside is not */
+    m.has_limit = 1;
+    m.limit = 20.0;
+    svg = aems_svg_map(&m);
+    assert_int_equal(count(svg, "line", "cbar-limit"), 1);
+    /* 20 g on the bar from 11 (y 228) to 26.4 (y 52): 52 + 176 * 6.4 / 15.4 = 125.14 */
+    assert_prop(find(svg, "line", "cbar-limit"), "y1", "125.14");
+    xmlFreeNode(svg);
+    m.limit = 30.0;
+    svg = aems_svg_map(&m);
+    assert_int_equal(count(svg, "line", "cbar-limit"), 0);
+    xmlFreeNode(svg);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_line_plot),
         cmocka_unit_test(test_map),
         cmocka_unit_test(test_extreme_ranges),
+        cmocka_unit_test(test_colour_scale_monotone),
+        cmocka_unit_test(test_colorbar_ticks),
+        cmocka_unit_test(test_map_colour_bar),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

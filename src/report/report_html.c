@@ -252,6 +252,20 @@ static void lms_plots(xmlNodePtr body, const aems_pipeline_result *r)
     hist_free(&h);
 }
 
+/* A map's <svg> in div; the two peak maps are drawn at 540 px so that they stand side by
+ * side in the page's 1100 px (the viewBox keeps the 640 x 360 drawing). */
+static void map(xmlNodePtr div, const aems_plot_map *m)
+{
+    xmlNodePtr svg = aems_svg_map(m);
+    if (!svg)
+        return;
+    if (!m->n_categories) {
+        xmlSetProp(svg, (const xmlChar *)"width", (const xmlChar *)"540");
+        xmlSetProp(svg, (const xmlChar *)"height", (const xmlChar *)"304");
+    }
+    xmlAddChild(div, svg);
+}
+
 /* index of a grid point (aems/sweep.h order: r fastest, then gamma, rho, V0) */
 static size_t grid_index(const aems_sweep_result *s, size_t ir, size_t ig, size_t irho,
                          size_t iv0)
@@ -278,9 +292,11 @@ static void sweep_maps(xmlNodePtr body, const aems_pipeline_result *r)
         set(add(body, "p", note), "class", "missing");
         return;
     }
-    double *peak = malloc(n * sizeof *peak), *mode = malloc(n * sizeof *mode);
-    if (!peak || !mode) {
+    double *peak = malloc(n * sizeof *peak), *cfc = malloc(n * sizeof *cfc),
+           *mode = malloc(n * sizeof *mode);
+    if (!peak || !cfc || !mode) {
         free(peak);
+        free(cfc);
         free(mode);
         return;
     }
@@ -294,12 +310,23 @@ static void sweep_maps(xmlNodePtr body, const aems_pipeline_result *r)
         irho = (c / (nx * ny)) % s->n_rho;
         iv0 = c / (nx * ny * s->n_rho);
     }
+    /* the runner-up, marked when it lies in the block the maps show */
+    int has2 = 0;
+    long rix = -1, riy = -1;
+    if (s->runner_up >= 0) {
+        size_t c = (size_t)s->runner_up;
+        has2 = (c / (nx * ny)) % s->n_rho == irho && c / (nx * ny * s->n_rho) == iv0;
+        rix = (long)(c % nx);
+        riy = (long)((c / nx) % ny);
+    }
     for (size_t iy = 0; iy < ny; iy++)
         for (size_t ix = 0; ix < nx; ix++) {
             const aems_sweep_point *p = &s->points[grid_index(s, ix, iy, irho, iv0)];
             int ok = p->status == AEMS_OK;
-            peak[iy * nx + ix] = ok ? p->metrics.peak_decel_g : NAN;
-            mode[iy * nx + ix] = !ok ? 0 : p->metrics.crash_mode == 2 ? 2 : (p->failed_rule == 0 ? 3 : 1);
+            size_t k = iy * nx + ix;
+            peak[k] = ok ? p->metrics.peak_decel_g : NAN;
+            cfc[k] = ok ? p->cfc_peak_g : NAN;
+            mode[k] = !ok ? 0 : p->metrics.crash_mode == 2 ? 2 : (p->failed_rule == 0 ? 3 : 1);
         }
     double *xs = malloc(nx * sizeof *xs), *ys = malloc(ny * sizeof *ys);
     if (xs && ys) {
@@ -309,29 +336,59 @@ static void sweep_maps(xmlNodePtr body, const aems_pipeline_result *r)
             ys[i] = s->points[grid_index(s, 0, i, irho, iv0)].gamma;
         static const char *const cats[] = {"run failed", "CM1, infeasible", "CM2", "CM1, feasible"};
         xmlNodePtr div = add(body, "div", NULL);
-        set(div, "class", "plots");
+        set(div, "class", "plots maps");
+        char cfc_title[96], cfc_label[48];
+        snprintf(cfc_title, sizeof cfc_title, "Peak payload deceleration, CFC %g (rule 5)",
+                 r->design.sweep.criteria.cfc_hz);
+        snprintf(cfc_label, sizeof cfc_label, "CFC %g peak (g)", r->design.sweep.criteria.cfc_hz);
         aems_plot_map m = {.id = "map-peak-decel", .title = "Peak payload deceleration (raw)",
                            .xlabel = "absorbable-energy ratio r (—)",
                            .ylabel = "adjustment factor γ (—)", .nx = nx, .ny = ny, .x = xs,
                            .y = ys, .value = peak, .value_label = "peak decel (g)",
-                           .mark_ix = mix, .mark_iy = miy, .mark_label = "chosen"};
-        xmlNodePtr svg = aems_svg_map(&m);
-        if (svg)
-            xmlAddChild(div, svg);
+                           .mark_ix = mix, .mark_iy = miy, .mark_label = "chosen",
+                           .has_mark2 = has2, .mark2_ix = rix, .mark2_iy = riy,
+                           .mark2_label = "runner-up"};
+        map(div, &m);
+        /* rule 5's quantity, with its limit on the colour bar */
+        char limit[48];
+        snprintf(limit, sizeof limit, "rule 5: %g g", r->sweep_rules.cfc_peak_max_g);
+        m.id = "map-peak-decel-cfc";
+        m.title = cfc_title;
+        m.value = cfc;
+        m.value_label = cfc_label;
+        m.has_limit = 1;
+        m.limit = r->sweep_rules.cfc_peak_max_g;
+        m.limit_label = limit;
+        map(div, &m);
+        m.has_limit = 0;
         m.id = "map-crash-mode";
         m.title = "Crash mode and feasibility";
         m.value = mode;
         m.value_label = "crash mode";
         m.n_categories = 4;
         m.category_label = cats;
-        svg = aems_svg_map(&m);
-        if (svg)
-            xmlAddChild(div, svg);
+        map(div, &m);
     }
     free(xs);
     free(ys);
     free(peak);
+    free(cfc);
     free(mode);
+}
+
+/* The FE layout (issue 14 item 5): three views of the mesh the decks carry, members
+ * coloured by part, then the PID -> member -> t -> mass table. */
+static void fe_layout(xmlNodePtr body, const aems_pipeline_result *r, const rpt_table *t)
+{
+    add(body, "h2", "FE layout (the shell mesh of the decks)");
+    if (!r->mesh) {
+        missing(body, r, AEMS_STAGE_MESH);
+        return;
+    }
+    xmlNodePtr svg = aems_svg_fe_layout(r->mesh, "fe-layout");
+    if (svg)
+        xmlAddChild(body, svg);
+    table(body, t);
 }
 
 /* Escape text for HTML (the template inserts values verbatim). */
@@ -416,8 +473,10 @@ int aems_report_html(const aems_pipeline_result *r, char **out, size_t *len, aem
     table(body, &t[RPT_MEMBERS]);
     if (r->stage[AEMS_STAGE_COLUMNS].state != AEMS_STAGE_DONE)
         missing(body, r, AEMS_STAGE_COLUMNS);
-    for (int k = RPT_MATCHING; k <= RPT_DECKS; k++) /* the tables after the members' */
+    for (int k = RPT_MATCHING; k <= RPT_MASS; k++) /* the tables after the members' */
         table(body, &t[k]);
+    fe_layout(body, r, &t[RPT_LAYOUT]);
+    table(body, &t[RPT_DECKS]);
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE) {
         add(body, "h2", "FE decks");
         missing(body, r, AEMS_STAGE_DECKS);

@@ -4,6 +4,7 @@
 #define AEMS_REPORT_INTERNAL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "aems/pipeline.h"
 
@@ -33,12 +34,17 @@ enum {
     RPT_CRUSH_REGIONS,  /* each region's tubes against its spring, and the warnings */
     RPT_TUNINGS,        /* paper and crush tuning side by side */
     RPT_MASS,
+    RPT_LAYOUT,         /* the FE parts: PID -> member -> t -> mass (issue 14 item 5) */
     RPT_DECKS,
     RPT_COUNT
 };
 
 /* Fill every table of a run. t must hold RPT_COUNT tables (heap: they are large). */
 void aems_report_tables(const aems_pipeline_result *r, rpt_table *t);
+
+/* The FE layout's three views in characters, as a Markdown code block on fp (report.md). */
+struct aems_mesh;
+void rpt_layout_sketch(const struct aems_mesh *m, FILE *fp);
 
 /* The page templates/report/report.html around the children of `body` (a libxml2-built
  * <body>, serialised as XHTML), with `title` and `source` (escaped here). *out malloc'ed. */

@@ -46,14 +46,18 @@ static void table(FILE *fp, const rpt_table *t)
 
 typedef struct md_ctx {
     rpt_table *t;
+    const aems_pipeline_result *r;
 } md_ctx;
 
 /* Template block {{tables}}: every table of the run. */
 static int write_tables(FILE *out, void *user, aems_error *err)
 {
     md_ctx *c = user;
-    for (int i = 0; i < RPT_COUNT; i++)
+    for (int i = 0; i < RPT_COUNT; i++) {
         table(out, &c->t[i]);
+        if (i == RPT_LAYOUT && c->t[i].n_cols && c->r->mesh)
+            rpt_layout_sketch(c->r->mesh, out);
+    }
     return ferror(out) ? aems_error_set(err, AEMS_EIO, "report.md: write failed") : AEMS_OK;
 }
 
@@ -88,7 +92,7 @@ int aems_report_markdown(const aems_pipeline_result *r, char **out, size_t *len,
             title[o++] = *c;
     }
     title[o] = '\0';
-    md_ctx c = {t};
+    md_ctx c = {t, r};
     int rc = AEMS_ENOMEM;
     if (!aems_template_set(v, "title", title) &&
         !aems_template_set(v, "source", r->design.source) &&

@@ -424,6 +424,57 @@ static void mass(const aems_pipeline_result *r, rpt_table *t)
     row(t, 0, "shell elements", b, "—");
 }
 
+/* The mass of one instance of the column design's member `name`: its mass in the Members
+ * table (eqs. 16–23, the wall as meshed) over its count, so that both tables show one
+ * number; NAN when the column design has no such member. */
+static double member_instance_mass_kg(const aems_pipeline_result *r, const char *name)
+{
+    for (size_t i = 0; i < r->columns.n_members; i++) {
+        const aems_member_result *m = &r->columns.members[i];
+        if (!strcmp(m->name, name) && m->count > 0)
+            return m->mass_kg / (double)m->count;
+    }
+    return NAN;
+}
+
+/* The parts of the FE model (the picture's legend): part id, label, member, region, wall,
+ * elements and mass, and their sum against the mass balance's structure. */
+static void layout(const aems_pipeline_result *r, rpt_table *t)
+{
+    if (!r->mesh)
+        return;
+    head(t, "table-layout", "FE parts (PID → member → t → mass; the picture in report.html)", 7,
+         "PID", "part", "member", "region", "t (mm)", "shell elements", "mass (kg)");
+    size_t np = aems_mesh_part_count(r->mesh), unlisted = 0;
+    double sum = 0;
+    for (size_t i = 0; i < np; i++) {
+        const aems_mesh_part *p = aems_mesh_part_get(r->mesh, i);
+        double mass = p->kind == AEMS_PART_BUMPER ? r->mass.bumper_kg
+                                                  : member_instance_mass_kg(r, p->name);
+        sum += mass;
+        if (t->n_rows + 2 >= RPT_MAX_ROWS) { /* room for the sum row; the sum counts all */
+            unlisted++;
+            continue;
+        }
+        char c[7][48];
+        snprintf(c[0], sizeof c[0], "%d", p->id);
+        if (p->region)
+            snprintf(c[3], sizeof c[3], "%d", p->region);
+        else
+            snprintf(c[3], sizeof c[3], "—");
+        snprintf(c[5], sizeof c[5], "%ld", p->elem_count);
+        row(t, 0, c[0], p->label, p->kind == AEMS_PART_BUMPER ? "bumper (rigid)" : p->name, c[3],
+            fmt(c[4], "%.2f", p->thickness_m * 1e3), c[5], fmt(c[6], "%.3f", mass));
+    }
+    char a[80], b[80];
+    if (unlisted)
+        snprintf(a, sizeof a, "%zu parts (%zu not listed)", np, unlisted);
+    else
+        snprintf(a, sizeof a, "%zu parts", np);
+    snprintf(b, sizeof b, "%.3f (structure %.3f)", sum, r->mass.structure_kg);
+    row(t, 0, "all", a, "", "", "", "", b);
+}
+
 static void decks(const aems_pipeline_result *r, rpt_table *t)
 {
     if (r->stage[AEMS_STAGE_DECKS].state != AEMS_STAGE_DONE)
@@ -457,7 +508,7 @@ void aems_report_tables(const aems_pipeline_result *r, rpt_table *t)
         [RPT_TUNING] = tuning,          [RPT_METRICS] = metrics, [RPT_MEMBERS] = members,
         [RPT_MATCHING] = matching,      [RPT_CRUSH] = crush_members,
         [RPT_CRUSH_REGIONS] = crush_regions, [RPT_TUNINGS] = tunings, [RPT_MASS] = mass,
-        [RPT_DECKS] = decks,
+        [RPT_LAYOUT] = layout,          [RPT_DECKS] = decks,
     };
     memset(t, 0, sizeof *t * RPT_COUNT);
     for (int k = 0; k < RPT_COUNT; k++)

@@ -49,12 +49,63 @@ typedef struct aems_plot_map {
     const char *value_label;  /* colour legend title ("peak decel (g)") */
     size_t n_categories;      /* 0: continuous */
     const char *const *category_label;
-    long mark_ix, mark_iy;    /* the chosen point, -1: none */
+    long mark_ix, mark_iy;    /* the chosen point, -1: none (a circle) */
     const char *mark_label;
+    int has_mark2;            /* 1: a second point is marked (a dashed square) */
+    long mark2_ix, mark2_iy;  /*   the runner-up */
+    const char *mark2_label;
+    int has_limit;            /* 1: a threshold drawn across the colour bar (a rule's limit) */
+    double limit;
+    const char *limit_label;
 } aems_plot_map;
 
-/* The <svg> element of a map (class "map"; cells <rect class="cell">, the mark
- * <circle class="chosen">). NULL on failure. */
+/* The <svg> element of a map (class "map"; cells <rect class="cell">, a cell without a value
+ * (NAN: the run failed) <rect class="cell nodata"> in grey; the marks <circle class="chosen">
+ * and <rect class="runner-up">; a continuous map's colour bar over the range of its finite
+ * values: <rect class="cbar"> segments, <line class="cbar-tick"> and <text class="cbar-label"
+ * data-value="V"> at each tick, <line class="cbar-limit"> at the limit when in range).
+ * NULL on failure. */
 xmlNodePtr aems_svg_map(const aems_plot_map *m);
+
+/* The colour of t in [0, 1] on the maps' continuous scale (viridis, lightness rising with t),
+ * as "#rrggbb" into buf (n >= 8). */
+void aems_svg_colour(double t, char *buf, size_t n);
+
+/* The tick values of a colour bar over [vmin, vmax]: the multiples of a 1, 2 or 5 step
+ * (about 5 of them) inside the range, at most max; one tick (vmin) when vmax <= vmin; 0 for
+ * a non-finite range. */
+size_t aems_svg_colorbar_ticks(double vmin, double vmax, double *v, size_t max);
+
+/* The FE layout picture (svg_layout.c): three views of the shell mesh m — top (x–y), side
+ * (x–z) and front (y–z), one scale for all — each part its mesh grid drawn in its colour,
+ * a legend of part id and label (class "layout", <g class="part" data-pid="N"> per part
+ * and view). NULL on failure. */
+struct aems_mesh;
+xmlNodePtr aems_svg_fe_layout(const struct aems_mesh *m, const char *id);
+/* The extent of part p of m: the min and max of its nodes' x, y, z (m); of all parts. */
+struct aems_mesh_part;
+void aems_svg_part_extent(const struct aems_mesh *m, const struct aems_mesh_part *p,
+                          double lo[3], double hi[3]);
+void aems_svg_mesh_extent(const struct aems_mesh *m, double lo[3], double hi[3]);
+/* The k-th part (0 <= k < part count) in drawing order: the bumper plate first, so that the
+ * members stay in front of it, then the members in part order. */
+const struct aems_mesh_part *aems_svg_part_in_order(const struct aems_mesh *m, size_t k);
+/* The colour of part id pid in the layout picture ("#rrggbb", a fixed palette). */
+const char *aems_svg_part_colour(int pid);
+
+/* ---- building blocks shared by the SVG files of the report ---- */
+xmlNodePtr svg_root_sized(const char *id, const char *cls, const char *title, double w,
+                          double h);
+xmlNodePtr svg_el(xmlNodePtr parent, const char *name);
+void svg_attr(xmlNodePtr n, const char *name, const char *value);
+void svg_attrf(xmlNodePtr n, const char *name, const char *fmt, double v);
+xmlNodePtr svg_text(xmlNodePtr parent, double x, double y, const char *anchor,
+                    const char *cls, const char *s);
+/* a <line> from (x1, y1) to (x2, y2) in stroke, a <rect> at (x, y) of w x h (px) */
+xmlNodePtr svg_line(xmlNodePtr parent, double x1, double y1, double x2, double y2,
+                    const char *stroke);
+xmlNodePtr svg_rect(xmlNodePtr parent, double x, double y, double w, double h);
+/* tick values and labels of an axis over [lo, hi] (1-2-5 step), at most max */
+size_t svg_axis_ticks(double lo, double hi, double *v, char (*label)[32], size_t max);
 
 #endif
