@@ -10,7 +10,8 @@ fail() { echo "t_run_design_arg: FAIL: $*" >&2; exit 1; }
 "$AEMS" run examples/paper-validation.xml -o "$tmp/run" >/dev/null 2>&1 || fail "aems run"
 "$AEMS" export examples/paper-validation.xml --format all -o "$tmp/exp" >/dev/null 2>&1 || fail "aems export DESIGN"
 for f in aems_crash.k aems_crash.inp aems_crash_mesh.inp aems_model.vtu ccx_mass.inp; do
-  cmp "$tmp/exp/$f" "$tmp/run/$f" || fail "aems export DESIGN: $f differs from aems run's"
+  # the same but for aems run's verdict line (tests/deck_same.sh)
+  sh tests/deck_same.sh "$tmp/exp/$f" "$tmp/run/$f" || fail "aems export DESIGN: $f differs from aems run's"
 done
 "$AEMS" lms examples/paper-validation.xml --json >"$tmp/lms.json" 2>/dev/null || fail "aems lms DESIGN"
 /usr/bin/python3 - "$tmp/lms.json" "$tmp/run/summary.json" <<'PY' || fail "aems lms DESIGN metrics"

@@ -14,7 +14,8 @@ fail() { echo "t_run_export_opts: FAIL: $*"; exit 1; }
 # 1. one format, coarser shells, SI units: the same deck as aems export with those options
 "$AEMS" run --format lsdyna --element-size 0.02 --units si -o "$tmp/a" > /dev/null || fail "run with overrides"
 "$AEMS" export --format lsdyna --element-size 0.02 --units si -o "$tmp/e" > /dev/null || fail "export"
-cmp -s "$tmp/a/aems_crash.k" "$tmp/e/aems_crash.k" || fail "aems run's deck differs from aems export's"
+sh tests/deck_same.sh "$tmp/a/aems_crash.k" "$tmp/e/aems_crash.k" >/dev/null ||
+  fail "aems run's deck differs from aems export's (but for the verdict line)"
 for f in aems_crash.inp aems_model.vtu ccx_verify.json; do
   [ -e "$tmp/a/$f" ] && fail "--format lsdyna also wrote $f"
 done
@@ -43,7 +44,8 @@ grep -q 'layouts/mine.xml' "$tmp/car/car.xml" || fail "design rewrite"
 cd /tmp && "$AEMS_ABS" run "$tmp/car/car.xml" --format lsdyna -o "$tmp/c" > /dev/null; rc=$?; cd "$top"
 [ $rc -eq 0 ] || fail "a design with <layout>layouts/mine.xml</layout>, run from elsewhere: exit $rc"
 "$AEMS" run examples/paper-validation.xml --format lsdyna -o "$tmp/c0" > /dev/null || fail "example run"
-cmp -s "$tmp/c/aems_crash.k" "$tmp/c0/aems_crash.k" || fail "the design's layout file gives other decks"
+DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/c/aems_crash.k" "$tmp/c0/aems_crash.k" >/dev/null ||
+  fail "the design's layout file gives other decks (but for the design file's name)"
 # a missing layout file: FILE:LINE: error: at <layout>, exit 2, nothing written
 sed 's|<layout>front-half</layout>|<layout>layouts/none.xml</layout>|' examples/paper-validation.xml > "$tmp/car/bad.xml"
 line=$(grep -n '<layout>' "$tmp/car/bad.xml" | cut -d: -f1)
@@ -51,7 +53,8 @@ line=$(grep -n '<layout>' "$tmp/car/bad.xml" | cut -d: -f1)
 [ $rc -eq 2 ] || fail "missing layout file: exit $rc"
 grep -q "^$tmp/car/bad.xml:$line: error: element 'layout': .*layouts/none.xml" "$tmp/err.txt" \
   || fail "missing layout file message: $(cat "$tmp/err.txt")"
-cmp -s "$tmp/c/aems_crash.k" "$tmp/c0/aems_crash.k" || fail "a failed run changed the folder"
+DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/c/aems_crash.k" "$tmp/c0/aems_crash.k" >/dev/null ||
+  fail "a failed run changed the folder"
 # 4. a mirrored layout needs count 2 in the design: said at the member, exit 2
 "$AEMS" run --layout front-half-mirrored -o "$tmp/d" 2> "$tmp/err.txt" > /dev/null; rc=$?
 [ $rc -eq 2 ] || fail "mirrored layout with count 1: exit $rc"

@@ -34,7 +34,10 @@ if [ -f "$tmp/a/lms_history.csv" ]; then
 fi
 for f in "$tmp"/a/*.k "$tmp"/a/*.inp "$tmp"/a/*.vtu; do
   [ -f "$f" ] || continue
-  cmp "$f" "$tmp/b/$(basename "$f")" || fail "$(basename "$f") differs between built-in and example"
+  # the same but for the provenance lines (design source "built-in" vs the example's path,
+  # tests/deck_same.sh); the .vtu holds none
+  DECK_SAME_DESIGN=any sh tests/deck_same.sh "$f" "$tmp/b/$(basename "$f")" ||
+    fail "$(basename "$f") differs between built-in and example"
 done
 
 # the design.json holds the paper's Table 5 verdict: 0.739 vs 0.743, -0.6 %, pass

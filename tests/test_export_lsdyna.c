@@ -17,6 +17,7 @@
 #include "aems/layout.h"
 #include "aems/pipeline.h"
 #include "aems/version.h"
+#include "export_common.h"
 #include "fe_testutil.h"
 
 
@@ -587,6 +588,38 @@ static void test_rigid_bodies(void **state)
     aems_mesh_free(m);
 }
 
+/* Issue 16's deck header (fe_provenance): the design source, and aems run's verdict line
+ * only when the options carry one; a long or unsafe text is cut to 80 columns and made safe
+ * ("--" ends an XML comment, a newline would end the card); no options: no line (the golden
+ * decks of the tests have none). */
+static void test_provenance(void **state)
+{
+    (void)state;
+    char text[512];
+    fe_provenance(text, sizeof text, "$", NULL);
+    assert_string_equal(text, "");
+    aems_export_options o = {.design_source = "built-in"};
+    fe_provenance(text, sizeof text, "$", &o);
+    assert_string_equal(text, "$ aems-design: built-in\n");
+    o.design_source = "cars/a--b\nc.xml";
+    o.has_verdict = 1;
+    o.verdict = "FAIL: region 1 matching off by 3.2 %";
+    fe_provenance(text, sizeof text, "**", &o);
+    assert_string_equal(text, "** aems-design: cars/a-_b c.xml\n"
+                              "** aems-run: verdict: FAIL: region 1 matching off by 3.2 %\n");
+    o.verdict = "";
+    o.verdict_pass = 1;
+    fe_provenance(text, sizeof text, "$", &o);
+    assert_non_null(strstr(text, "$ aems-run: verdict: PASS\n"));
+    char longname[300];
+    memset(longname, 'x', sizeof longname - 1);
+    longname[sizeof longname - 1] = 0;
+    o.design_source = longname;
+    o.has_verdict = 0;
+    fe_provenance(text, sizeof text, "$", &o);
+    assert_int_equal(strlen(text), 80 + 1); /* 80 columns and the newline */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -595,7 +628,7 @@ int main(void)
         cmocka_unit_test(test_deterministic), cmocka_unit_test(test_golden),
         cmocka_unit_test(test_column_grid),   cmocka_unit_test(test_mirrored_sets),
         cmocka_unit_test(test_history_interval), cmocka_unit_test(test_crash_outputs),
-        cmocka_unit_test(test_rigid_bodies),
+        cmocka_unit_test(test_rigid_bodies), cmocka_unit_test(test_provenance),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

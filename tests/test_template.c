@@ -124,7 +124,7 @@ static void test_templates_dir(void **state)
     assert_int_equal(fe_test_write(path, edited), 0);
     aems_mesh *m = fe_test_mesh("single-column", 0.05);
     assert_non_null(m);
-    aems_export_options o = {dir};
+    aems_export_options o = {.templates_dir = dir};
     snprintf(deck, sizeof deck, "%s/out.k", dir);
     assert_int_equal(aems_export_lsdyna(m, deck, &o, &err), AEMS_OK);
     char *k = fe_test_slurp(deck, NULL);

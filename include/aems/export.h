@@ -38,6 +38,13 @@ extern "C" {
 
 typedef struct aems_export_options {
     const char *templates_dir; /* NULL: the templates embedded in the library */
+    /* --- additive fields (issue 16): the crash decks' provenance lines --- */
+    const char *design_source; /* "$ aems-design: ..." (the design file, or "built-in"); NULL:
+                                * no line */
+    int has_verdict;           /* 1: aems run's verdict line "$ aems-run: verdict: TEXT", which
+                                * aems export (no verdict computed) never writes */
+    int verdict_pass;          /* for an empty text: PASS or FAIL */
+    const char *verdict;       /* the verdict's text (aems_pipeline_result.verdict) */
 } aems_export_options;
 
 /* The unit system a format uses for this input ("lsdyna", "abaqus", "vtu"). */

@@ -97,6 +97,7 @@ int aems_cli_export(int argc, char **argv)
     aems_fe_input in;
     cli_args a;
     static aems_design design_in;
+    opt.design_source = design_in.source; /* the decks' "aems-design:" line (issue 16) */
     int early = cli_begin_design(&command, argc, argv, &a, &design_in, &design_file);
     if (early >= 0)
         return early;

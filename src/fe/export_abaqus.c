@@ -188,6 +188,7 @@ typedef struct abq {
     aems_unit_scale u;
     aems_fe_mass_balance mb;
     fe_out *o;
+    const aems_export_options *opt; /* NULL: no provenance lines */
 } abq;
 
 static int flush_blk(abq *a, const char *what, aems_error *err)
@@ -202,6 +203,17 @@ static void putg(abq *a, double v)
     char b[48];
     fe_fmt_g(b, sizeof b, v);
     fe_out_str(a->o, b);
+}
+
+/* The provenance lines (design file, aems run's verdict), fe_provenance. */
+static int blk_provenance(FILE *f, void *user, aems_error *err)
+{
+    abq *a = user;
+    fe_out_init(a->o, f);
+    char text[512];
+    fe_provenance(text, sizeof text, "**", a->opt);
+    fe_out_str(a->o, text);
+    return flush_blk(a, "the provenance", err);
 }
 
 static int blk_mass_balance(FILE *f, void *user, aems_error *err)
@@ -348,6 +360,7 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     abq a;
     memset(&a, 0, sizeof a);
     a.m = m;
+    a.opt = o;
     a.in = aems_mesh_input(m);
     a.u = aems_units_scale(aems_export_units(a.in, "abaqus"));
     int rc = aems_fe_mass_balance_compute(m, &a.mb, err);
@@ -385,6 +398,7 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     rc |= aems_template_set(v, "front_elset", has_bumper ? "bumper,\nMEMBERS," : "MEMBERS,");
     rc |= setg(v, "wall_friction", AEMS_FE_WALL_FRICTION);
     rc |= aems_template_set_block(v, "motion", blk_motion, &a);
+    rc |= aems_template_set_block(v, "provenance", blk_provenance, &a);
     rc |= aems_template_set_block(v, "mass_balance", blk_mass_balance, &a);
     rc |= aems_template_set_block(v, "materials", blk_materials, &a);
     rc |= aems_template_set_block(v, "sections", blk_sections, &a);

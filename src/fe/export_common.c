@@ -133,3 +133,30 @@ void fe_safe_text(char *out, size_t size, const char *text)
     if (o == 0)
         snprintf(out, size, "aems");
 }
+
+/* One provenance line: prefix, then `text` made safe and cut so the line keeps 80 columns
+ * (an LS-DYNA card's width), then a newline. */
+static size_t provenance_line(char *dst, size_t size, const char *prefix, const char *text)
+{
+    char safe[FE_SAFE_TEXT_MAX + 1];
+    fe_safe_text(safe, sizeof safe, text);
+    int room = 80 - (int)strlen(prefix);
+    int n = snprintf(dst, size, "%s%.*s\n", prefix, room > 0 ? room : 0, safe);
+    return n < 0 ? 0 : (size_t)n < size ? (size_t)n : size - 1;
+}
+
+void fe_provenance(char *dst, size_t size, const char *c, const struct aems_export_options *o)
+{
+    char prefix[64];
+    size_t n = 0;
+    dst[0] = '\0';
+    if (o && o->design_source) {
+        snprintf(prefix, sizeof prefix, "%s aems-design: ", c);
+        n += provenance_line(dst + n, size - n, prefix, o->design_source);
+    }
+    if (o && o->has_verdict && n < size) {
+        snprintf(prefix, sizeof prefix, "%s aems-run: verdict: ", c);
+        n += provenance_line(dst + n, size - n, prefix, o->verdict && o->verdict[0] ? o->verdict
+                             : o->verdict_pass ? "PASS" : "FAIL");
+    }
+}

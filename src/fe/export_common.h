@@ -54,4 +54,13 @@ int fe_render_file(const struct aems_template *t, const struct aems_template_var
 #define FE_SAFE_TEXT_MAX 78
 void fe_safe_text(char *out, size_t size, const char *text);
 
+/* The crash decks' provenance lines after the version line (issue 16, docs/fe-model.md
+ * "Deck header"): `<c> aems-design: SOURCE` when the options name the design, and
+ * `<c> aems-run: verdict: TEXT` when they carry aems run's verdict (its text, e.g. PASS); c is the
+ * comment marker ("$" or "**"). Printable ASCII, at most 200 characters a line. Tools that
+ * compare aems export's decks with aems run's ignore the lines that start `<c> aems-run:`. */
+struct aems_export_options;
+void fe_provenance(char *dst, size_t size, const char *c,
+                   const struct aems_export_options *o);
+
 #endif

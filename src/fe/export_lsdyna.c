@@ -24,6 +24,7 @@ typedef struct dyna {
     aems_unit_scale u;
     aems_fe_mass_balance mb;
     fe_out *o;
+    const aems_export_options *opt; /* NULL: no provenance lines */
     int bad;                 /* a field did not fit */
     int iw, rw, dec;         /* id width 8, coordinate width 16, decimals that fit */
     long pid_engine, pid_body, pid_bumper;
@@ -72,6 +73,17 @@ static int done(dyna *d, const char *what, aems_error *err)
         return aems_error_set(err, AEMS_EINVAL, "LS-DYNA deck: a value of %s does not fit its "
                               "field", what);
     return AEMS_OK;
+}
+
+/* The provenance lines (design file, aems run's verdict), fe_provenance. */
+static int blk_provenance(FILE *f, void *user, aems_error *err)
+{
+    dyna *d = user;
+    fe_out_init(d->o, f);
+    char text[512];
+    fe_provenance(text, sizeof text, "$", d->opt);
+    str(d, text);
+    return done(d, "the provenance", err);
 }
 
 static int blk_mass_balance(FILE *f, void *user, aems_error *err)
@@ -506,6 +518,7 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     dyna d;
     memset(&d, 0, sizeof d);
     d.m = m;
+    d.opt = o;
     d.in = aems_mesh_input(m);
     aems_unit_system us = aems_export_units(d.in, "lsdyna");
     d.u = aems_units_scale(us);
@@ -574,6 +587,7 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
     rc |= set_int(v, "contact_id", 1, &bad);
     rc |= set_real(v, "vx", -d.in->v0_m_per_s * d.u.velocity, &bad);
     rc |= set_real(v, "wall_normal_head", 1.0, &bad);
+    rc |= aems_template_set_block(v, "provenance", blk_provenance, &d);
     rc |= aems_template_set_block(v, "mass_balance", blk_mass_balance, &d);
     rc |= aems_template_set_block(v, "materials", blk_materials, &d);
     rc |= aems_template_set_block(v, "parts", blk_parts, &d);

@@ -62,6 +62,8 @@ static int write_decks(const aems_pipeline_result *r, const char *staging, aems_
         return AEMS_OK;
     aems_export_options o = {0};
     o.templates_dir = r->design.export_.templates_dir[0] ? r->design.export_.templates_dir : NULL;
+    o.design_source = r->design.source; /* issue 16: the decks' provenance lines */
+    o.has_verdict = 1, o.verdict_pass = r->verdict_pass, o.verdict = r->verdict;
     return aems_pipeline_decks(r->mesh, staging, r->design.export_.formats, &o, err);
 }
 

@@ -1,6 +1,6 @@
 *KEYWORD
 $ aems {{aems_version}} -- LS-DYNA / OpenRadioss keyword deck of the designed front structure
-$ Units: {{units_name}} ({{units_description}})
+{{provenance}}$ Units: {{units_name}} ({{units_description}})
 $ Template: templates/lsdyna/main.k (control cards and output requests; edit a copy and
 $ pass it with aems export --templates DIR). Mesh and design data come from aems.
 {{mass_balance}}*TITLE
