@@ -20,6 +20,10 @@ grep -q 'tuning="crush"' "$tmp/crush.xml" || fail "example has no <springs>"
 for f in $(ls "$tmp/def"); do
   cmp -s "$tmp/def/$f" "$tmp/pap/$f" || fail "$f differs with --tuning paper"
   case "$f" in summary.json|report.*) continue ;; esac # these name the design source
+  case "$f" in # the crash decks name the design source too (issue 16's header)
+    *.k|*.inp) DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/def/$f" "$tmp/pfile/$f" >/dev/null ||
+                 fail "$f differs with <springs tuning=\"paper\">"; continue ;;
+  esac
   cmp -s "$tmp/def/$f" "$tmp/pfile/$f" || fail "$f differs with <springs tuning=\"paper\">"
 done
 
@@ -27,6 +31,10 @@ done
 rc=$?; [ "$rc" -eq 1 ] || fail "run --tuning crush exit $rc (the 0.05 mm gauge misses eq. 24: 1)"
 "$AEMS" run "$tmp/crush.xml" -o "$tmp/cfile" >/dev/null 2>&1
 for f in lms_history.csv design.json aems_crash.k; do
+  case "$f" in # the deck's header names the design source (issue 16)
+    *.k) DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/cr/$f" "$tmp/cfile/$f" >/dev/null ||
+           fail "$f: --tuning crush and tuning=\"crush\" differ"; continue ;;
+  esac
   cmp -s "$tmp/cr/$f" "$tmp/cfile/$f" || fail "$f: --tuning crush and tuning=\"crush\" differ"
 done
 "$PY" - "$tmp/def/summary.json" "$tmp/cr/summary.json" "$tmp/cr/design.json" <<'EOF2' || fail "crush JSON"
@@ -74,6 +82,10 @@ grep -q "verdict: FAIL: crush check: region 1's tubes give Σ n Pm,dyn = 78.67 k
   || fail "run force.xml verdict line"
 [ -s "$tmp/force/report.html" ] || fail "run force.xml wrote no report"
 for f in lms_history.csv aems_crash.k; do
+  case "$f" in # the deck's header names the design and the verdict (issue 16): the rest
+    *.k) DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/def/$f" "$tmp/force/$f" >/dev/null ||
+           fail "$f differs when the crush check counts"; continue ;;
+  esac
   cmp -s "$tmp/def/$f" "$tmp/force/$f" || fail "$f differs when the crush check counts"
 done
 "$AEMS" design "$tmp/force.xml" >/dev/null 2>"$tmp/err"
