@@ -347,6 +347,27 @@ static int blk_motion(FILE *f, void *user, aems_error *err)
     return flush_blk(a, "the motion", err);
 }
 
+/* The mesh include beside the deck (written after the deck's template checked out). */
+typedef struct mesh_include {
+    const aems_mesh *m;
+    const char *path, *title, *deck, *units;
+    double length;
+} mesh_include;
+
+static int write_mesh_include(void *user, aems_error *err)
+{
+    const mesh_include *mi = user;
+    fe_file mf;
+    int rc = fe_file_open(&mf, mi->path, err);
+    if (rc)
+        return rc;
+    aems_inp_mesh_options mo = {mi->length, "S4R", 1, 0};
+    fprintf(mf.fp, "** aems mesh of '%s' (units %s), included by %s\n", mi->title, mi->units,
+            mi->deck);
+    rc = aems_inp_write_mesh(mf.fp, mi->m, &mo, err);
+    return fe_file_close(&mf, rc, err);
+}
+
 static int setg(aems_template_vars *v, const char *name, double x)
 {
     char b[48];
@@ -404,28 +425,13 @@ int aems_export_abaqus(const aems_mesh *m, const char *path, const char *mesh_na
     rc |= aems_template_set_block(v, "sections", blk_sections, &a);
     rc |= aems_template_set_block(v, "rigid_bodies", blk_rigid, &a);
     rc |= aems_template_set_block(v, "masses", blk_masses, &a);
-    aems_template t;
-    memset(&t, 0, sizeof t);
-    if (rc)
+    if (rc) {
         rc = aems_error_set(err, AEMS_ENOMEM, "%s: cannot set the template values", path);
-    else
-        rc = aems_template_load(o ? o->templates_dir : NULL, "abaqus/main.inp", &t, err);
-    if (!rc)
-        rc = aems_template_check(&t, v, err);
-    if (!rc) { /* the mesh first, then the deck that includes it */
-        fe_file mf;
-        rc = fe_file_open(&mf, mesh_path, err);
-        if (!rc) {
-            aems_inp_mesh_options mo = {a.u.length, "S4R", 1, 0};
-            fprintf(mf.fp, "** aems mesh of '%s' (units %s), included by %s\n", title,
-                    a.u.name, slash ? slash + 1 : path);
-            rc = aems_inp_write_mesh(mf.fp, m, &mo, err);
-            rc = fe_file_close(&mf, rc, err);
-        }
+    } else { /* the mesh first, then the deck that includes it */
+        mesh_include mi = {m, mesh_path, title, slash ? slash + 1 : path, a.u.name, a.u.length};
+        rc = fe_render_template(o ? o->templates_dir : NULL, "abaqus/main.inp", v, path,
+                                write_mesh_include, &mi, err);
     }
-    if (!rc)
-        rc = fe_render_file(&t, v, path, err);
-    aems_template_release(&t);
     aems_template_vars_free(v);
     free(a.o);
     free(mesh_path);

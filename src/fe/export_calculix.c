@@ -99,18 +99,9 @@ static int set_common(aems_template_vars *v, const aems_fe_input *in, const char
 static int render_deck(const char *dir, const char *job, const aems_export_options *o,
                        const char *rel, const aems_template_vars *v, aems_error *err)
 {
-    aems_template t;
-    int rc = aems_template_load(o ? o->templates_dir : NULL, rel, &t, err);
-    if (rc != AEMS_OK)
-        return rc;
-    rc = aems_template_check(&t, v, err);
-    if (rc == AEMS_OK) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s.inp", dir, job);
-        rc = fe_render_file(&t, v, path, err);
-    }
-    aems_template_release(&t);
-    return rc;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s.inp", dir, job);
+    return fe_render_template(o ? o->templates_dir : NULL, rel, v, path, NULL, NULL, err);
 }
 
 /* The axial deck of one member part: its shells only, ends held axially (see the template),

@@ -68,6 +68,23 @@ int fe_render_file(const aems_template *t, const aems_template_vars *v, const ch
     return fe_file_close(&f, rc, err);
 }
 
+int fe_render_template(const char *dir, const char *rel, const aems_template_vars *v,
+                       const char *path, int (*before)(void *user, aems_error *err), void *user,
+                       aems_error *err)
+{
+    aems_template t;
+    memset(&t, 0, sizeof t);
+    int rc = aems_template_load(dir, rel, &t, err);
+    if (!rc)
+        rc = aems_template_check(&t, v, err);
+    if (!rc && before)
+        rc = before(user, err);
+    if (!rc)
+        rc = fe_render_file(&t, v, path, err);
+    aems_template_release(&t);
+    return rc;
+}
+
 int fe_write_failed(FILE *fp, const char *path, int rc, aems_error *err)
 {
     int e = errno; /* the failed fwrite's, unless a later call changed it */

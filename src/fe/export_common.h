@@ -45,6 +45,13 @@ struct aems_template_vars;
 int fe_render_file(const struct aems_template *t, const struct aems_template_vars *v,
                    const char *path, aems_error *err);
 
+/* The whole template-to-deck sequence of a writer: load template `rel` (from dir, NULL: the
+ * embedded one), check it against v, call before(user) when given (a file the deck needs
+ * first: the Abaqus mesh include), then fe_render_file to path; the template released. */
+int fe_render_template(const char *dir, const char *rel, const struct aems_template_vars *v,
+                       const char *path, int (*before)(void *user, aems_error *err), void *user,
+                       aems_error *err);
+
 /* `text` (a title or name from the user) made safe as a deck's title card or inside a
  * comment, the one sanitiser every writer uses (issue 12, X1): leading blanks, '*' and '$'
  * removed (a line starting with '*' is a keyword in LS-DYNA and Abaqus/CalculiX, '$' a

@@ -36,22 +36,25 @@ typedef struct dyna {
     long mid_steel, mid_rigid;
 } dyna;
 
-static void fi(dyna *d, long v, int w)
+/* After formatting len bytes into fe_out_reserve's room: keep them, or (bad: a field did not
+ * fit) drop them and mark the deck, which done() then refuses. */
+static void keep_or_mark(dyna *d, size_t len, int bad)
 {
-    char *p = fe_out_reserve(d->o, (size_t)w);
-    if (fe_fmt_int(p, v, w))
+    if (bad)
         d->bad = 1;
     else
-        fe_out_commit(d->o, (size_t)w);
+        fe_out_commit(d->o, len);
+}
+
+/* An integer and a real field, right-aligned in w columns. */
+static void fi(dyna *d, long v, int w)
+{
+    keep_or_mark(d, (size_t)w, fe_fmt_int(fe_out_reserve(d->o, (size_t)w), v, w));
 }
 
 static void fr(dyna *d, double v, int w)
 {
-    char *p = fe_out_reserve(d->o, (size_t)w);
-    if (fe_fmt_real(p, v, w))
-        d->bad = 1;
-    else
-        fe_out_commit(d->o, (size_t)w);
+    keep_or_mark(d, (size_t)w, fe_fmt_real(fe_out_reserve(d->o, (size_t)w), v, w));
 }
 
 static void nl(dyna *d)
@@ -190,10 +193,7 @@ static void node_line(dyna *d, long id, const double xyz[3])
     for (int k = 0; k < 3; k++)
         bad |= fe_fmt_fixed(p + d->iw + k * d->rw, xyz[k] * d->u.length, d->dec, d->rw);
     p[len - 1] = '\n';
-    if (bad)
-        d->bad = 1;
-    else
-        fe_out_commit(d->o, len);
+    keep_or_mark(d, len, bad);
 }
 
 static int blk_nodes(FILE *f, void *user, aems_error *err)
@@ -232,10 +232,7 @@ static int blk_elements(FILE *f, void *user, aems_error *err)
             for (int c = 0; c < 4; c++)
                 bad |= fe_fmt_int(s + (2 + c) * d->iw, n[c], d->iw);
             s[len - 1] = '\n';
-            if (bad)
-                d->bad = 1;
-            else
-                fe_out_commit(d->o, len);
+            keep_or_mark(d, len, bad);
         }
     }
     return done(d, "*ELEMENT_SHELL", err);
@@ -604,13 +601,8 @@ int aems_export_lsdyna(const aems_mesh *m, const char *path, const aems_export_o
                               "%s: cannot set the template values (a value does not fit 10 "
                               "columns?)", path);
     }
-    aems_template t;
-    rc = aems_template_load(o ? o->templates_dir : NULL, "lsdyna/main.k", &t, err);
-    if (!rc)
-        rc = aems_template_check(&t, v, err);
-    if (!rc)
-        rc = fe_render_file(&t, v, path, err);
-    aems_template_release(&t);
+    rc = fe_render_template(o ? o->templates_dir : NULL, "lsdyna/main.k", v, path, NULL, NULL,
+                            err);
     aems_template_vars_free(v);
     free(d.o);
     return rc;
