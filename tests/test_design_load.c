@@ -452,6 +452,53 @@ static void test_motion(void **state)
     free(s);
 }
 
+/* Issue 16: <material> gives the FE decks' flow curve (pairs plastic strain, stress in the
+ * unit given) and Cowper–Symonds constants; not given: none (the pipeline's 3-point curve
+ * and mild steel's D 40.4, q 5). Errors at the element's line: an odd count, a first point
+ * other than (0, yield), a strain that does not rise or a stress that falls. */
+static void test_flow_curve(void **state)
+{
+    (void)state;
+    aems_design d;
+    aems_design_diags g;
+    aems_error e;
+    const char *mod = "<modulus unit=\"GPa\">210</modulus>";
+    char *s = variant(NULL, "", "");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    assert_int_equal(d.columns.material.n_flow, 0);
+    assert_true(d.columns.material.fe_rate_d_per_s == 0 && d.columns.material.fe_rate_q == 0);
+    free(s);
+    s = variant(mod, "<modulus unit=\"GPa\">210</modulus><flow-curve unit=\"GPa\">0 0.18 "
+                "0.05 0.24 0.5 0.3</flow-curve><rate-d unit=\"1/s\">6844</rate-d>"
+                "<rate-q>3.91</rate-q>", "");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    const aems_design_material *m = &d.columns.material;
+    assert_int_equal(m->n_flow, 3);
+    assert_true(m->flow_eps[1] == 0.05 && m->flow_eps[2] == 0.5);
+    assert_true(m->flow_sig_Pa[0] == 180e6 && fabs(m->flow_sig_Pa[1] - 240e6) < 1e-3 &&
+                fabs(m->flow_sig_Pa[2] - 300e6) < 1e-3);
+    assert_true(m->fe_rate_d_per_s == 6844 && m->fe_rate_q == 3.91);
+    free(s);
+    static const char *const bad[][2] = {
+        {"0 180 0.1", "need 2 to 8 pairs"},
+        {"0 200 0.1 300", "the first point must be (0, the yield strength 180 MPa)"},
+        {"0 180 0.2 300 0.1 310", "point 3 (0.1, 310 MPa) must have a larger strain"},
+        {"0 180 0.2 300 0.3 290", "point 3 (0.3, 290 MPa) must have a larger strain and no "
+                                  "smaller stress"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char to[200];
+        snprintf(to, sizeof to, "%s<flow-curve unit=\"MPa\">%s</flow-curve>", mod, bad[i][0]);
+        s = variant(mod, to, "");
+        int line = 1;
+        for (const char *c = s; c < strstr(s, "<flow-curve"); c++)
+            line += *c == '\n';
+        assert_int_equal(load_text(s, &d, &g, &e), AEMS_EPARSE);
+        assert_diag(&g, line, bad[i][1]);
+        free(s);
+    }
+}
+
 /* A DOCTYPE is refused before any entity is read; no file outside is opened. */
 static void test_doctype_and_entities_refused(void **state)
 {
@@ -703,6 +750,7 @@ int main(void)
         cmocka_unit_test(test_preliminary_example_sweeps),
         cmocka_unit_test(test_all_errors_at_once),
         cmocka_unit_test(test_value_errors), cmocka_unit_test(test_motion),
+        cmocka_unit_test(test_flow_curve),
         cmocka_unit_test(test_doctype_and_entities_refused),
         cmocka_unit_test(test_malformed_and_wrong_root),
         cmocka_unit_test(test_sweep_without_energy),

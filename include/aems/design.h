@@ -59,6 +59,7 @@ typedef struct aems_design_sweep {
 } aems_design_sweep;
 
 /* Column material (paper Table 5: Sy 180 MPa, E 210 GPa). */
+#define AEMS_DESIGN_MAX_FLOW 8     /* flow-curve points: LS-DYNA's EPS1..8 / ES1..8 */
 typedef struct aems_design_material {
     char name[AEMS_NAME_MAX];
     double sy_Pa;                  /* yield strength Sy */
@@ -66,6 +67,14 @@ typedef struct aems_design_material {
     double e_Pa;                   /* elastic modulus E */
     double nu;                     /* Poisson ratio */
     double density_kg_per_m3;
+    /* --- additive fields (issue 16): the FE decks' material --- */
+    size_t n_flow;                 /* <flow-curve> points, 0: the decks' 3-point curve
+                                    * (0, Sy), (0.2, Su), (1, Su) */
+    double flow_eps[AEMS_DESIGN_MAX_FLOW];   /* effective plastic strain, from 0, rising */
+    double flow_sig_Pa[AEMS_DESIGN_MAX_FLOW]; /* flow stress, from Sy, non-decreasing */
+    double fe_rate_d_per_s;        /* <rate-d> of <material>: Cowper–Symonds D of the decks'
+                                    * flow stress; 0 = not given (mild steel's 40.4 1/s) */
+    double fe_rate_q;              /* <rate-q>; 0 = not given (5) */
 } aems_design_material;
 
 /* The sheet-gauge rule (column-design spec "Inverse"). */

@@ -770,6 +770,61 @@ static void read_member(loader *L, xmlNodePtr n, aems_design *d, int *share_give
     c->n_members++;
 }
 
+/* <flow-curve unit="MPa">eps1 s1 eps2 s2 ...</flow-curve> of <material> (issue 16): 2 to
+ * AEMS_DESIGN_MAX_FLOW pairs of effective plastic strain and flow stress for the FE decks,
+ * from (0, the yield strength), strains rising, stresses not falling. */
+static void read_flow_curve(loader *L, xmlNodePtr mat, aems_design_material *m)
+{
+    xmlNodePtr fc = child(mat, "flow-curve");
+    if (!fc || is_bad(L, fc))
+        return;
+    unit_ref u;
+    if (!unit_of(L, fc, AEMS_DIM_STRESS, &u))
+        return;
+    char *buf = text_dup(fc);
+    double v[2 * AEMS_DESIGN_MAX_FLOW + 1];
+    /* raw numbers first (the strains have no unit: a ratio without unit is read as is, with
+     * no ceiling), then each stress to SI */
+    unit_ref one = {.unit = NULL};
+    int k = buf ? parse_list(buf, AEMS_DIM_RATIO, &one, v, 2 * AEMS_DESIGN_MAX_FLOW + 1) : -1;
+    if (k < 4 || k % 2 || k > 2 * AEMS_DESIGN_MAX_FLOW) {
+        diag_el(L, fc, "element 'flow-curve': need 2 to %d pairs 'plastic-strain stress' of "
+                "finite numbers, got %s", AEMS_DESIGN_MAX_FLOW, buf ? buf : "nothing");
+        free(buf);
+        return;
+    }
+    size_t n = (size_t)k / 2;
+    for (size_t i = 0; i < n; i++) {
+        m->flow_eps[i] = v[2 * i];
+        m->flow_sig_Pa[i] = si_of(AEMS_DIM_STRESS, &u, v[2 * i + 1]);
+        if (!isfinite(m->flow_sig_Pa[i]) || !(m->flow_eps[i] >= 0 && m->flow_eps[i] <= 100)) {
+            diag_el(L, fc, "element 'flow-curve': point %zu (%g, %g) is not a plastic strain "
+                    "in [0, 100] and a finite stress", i + 1, v[2 * i], v[2 * i + 1]);
+            free(buf);
+            return;
+        }
+    }
+    if (m->flow_eps[0] != 0.0 || !(fabs(m->flow_sig_Pa[0] - m->sy_Pa) <= 1e-9 * m->sy_Pa)) {
+        diag_el(L, fc, "element 'flow-curve': the first point must be (0, the yield strength "
+                "%g MPa), not (%g, %g MPa)", m->sy_Pa / 1e6, m->flow_eps[0],
+                m->flow_sig_Pa[0] / 1e6);
+        free(buf);
+        return;
+    }
+    for (size_t i = 1; i < n; i++)
+        if (!(m->flow_eps[i] > m->flow_eps[i - 1]) ||
+            !(m->flow_sig_Pa[i] >= m->flow_sig_Pa[i - 1])) {
+            diag_el(L, fc, "element 'flow-curve': point %zu (%g, %g MPa) must have a larger "
+                    "strain and no smaller stress than point %zu", i + 1, m->flow_eps[i],
+                    m->flow_sig_Pa[i] / 1e6, i);
+            free(buf);
+            return;
+        }
+    m->flow_sig_Pa[0] = m->sy_Pa; /* exactly Sy, as the FE material's check wants */
+    m->n_flow = n;
+    free(buf);
+}
+
 static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
 {
     xmlNodePtr cols = child(root, "columns");
@@ -799,6 +854,9 @@ static void read_columns(loader *L, xmlNodePtr root, aems_design *d)
             diag_el(L, child(mat, "yield"), "element 'yield': %g MPa is not below the "
                  "modulus %g MPa (check the units)", c->material.sy_Pa / 1e6,
                  c->material.e_Pa / 1e6);
+        read_flow_curve(L, mat, &c->material);
+        get_qty(L, mat, "rate-d", AEMS_DIM_RATE, R_POS, &c->material.fe_rate_d_per_s);
+        get_qty(L, mat, "rate-q", AEMS_DIM_RATIO, R_POS, &c->material.fe_rate_q);
     } else if (!is_bad(L, cols)) {
         diag_el(L, cols, "element 'columns': element 'material' is missing");
     }

@@ -178,8 +178,14 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
     fm->curve_eps[1] = 0.2, fm->curve_sig_Pa[1] = fm->su_Pa;
     fm->curve_eps[2] = 1.0, fm->curve_sig_Pa[2] = fm->su_Pa;
     fm->etan_Pa = (fm->su_Pa - fm->sy_Pa) / 0.2;
-    fm->rate_d_per_s = AEMS_FE_RATE_D_MILD_STEEL_PER_S;
-    fm->rate_q = AEMS_FE_RATE_Q_MILD_STEEL;
+    if (mat->n_flow >= 2 && mat->n_flow <= AEMS_DESIGN_MAX_FLOW) { /* <flow-curve> (issue 16) */
+        fm->n_curve = mat->n_flow;
+        for (size_t k = 0; k < mat->n_flow; k++)
+            fm->curve_eps[k] = mat->flow_eps[k], fm->curve_sig_Pa[k] = mat->flow_sig_Pa[k];
+    }
+    fm->rate_d_per_s = mat->fe_rate_d_per_s > 0 ? mat->fe_rate_d_per_s
+                                                : AEMS_FE_RATE_D_MILD_STEEL_PER_S;
+    fm->rate_q = mat->fe_rate_q > 0 ? mat->fe_rate_q : AEMS_FE_RATE_Q_MILD_STEEL;
     in->element_size_m = d->export_.element_size_m;
     in->gap_m = d->export_.wall_gap_m;
     in->motion = d->export_.motion ? AEMS_FE_MOTION_FREE : AEMS_FE_MOTION_AXIAL;
