@@ -2,6 +2,7 @@
 #include "aems/mesh.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
@@ -29,6 +30,17 @@ static int good_name(const char *s)
               *s == '_' || *s == '-'))
             return 0;
     return 1;
+}
+
+/* An invalid-input error about member `member` (its name as the error's subject). */
+__attribute__((format(printf, 3, 4)))
+static int member_error(aems_error *err, const char *member, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    aems_error_vset(err, AEMS_EINVAL, fmt, ap);
+    va_end(ap);
+    return aems_error_member(err, member, AEMS_EINVAL);
 }
 
 int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
@@ -71,25 +83,25 @@ int aems_fe_input_check(const aems_fe_input *in, aems_error *err)
     for (size_t i = 0; i < in->n_members; i++) {
         const aems_fe_member *m = &in->member[i];
         if (!good_name(m->name))
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
-                                  "member %zu: name '%s' must be letters, digits, '_' or '-'", i,
-                                  m->name));
+            return member_error(err, m->name,
+                                "member %zu: name '%s' must be letters, digits, '_' or '-'", i,
+                                m->name);
         if (aems_fe_input_find(in, m->name) != (int)i)
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: name given twice", m->name));
+            return member_error(err, m->name, "member %s: name given twice", m->name);
         if (m->region != 1 && m->region != 2)
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: region %d must be 1 or 2",
-                                  m->name, m->region));
+            return member_error(err, m->name, "member %s: region %d must be 1 or 2",
+                                m->name, m->region);
         if (!positive(m->b_m) || !positive(m->h_m) || !positive(m->l_m))
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
-                                  "member %s: b = %g m, h = %g m, l = %g m must be > 0", m->name,
-                                  m->b_m, m->h_m, m->l_m));
+            return member_error(err, m->name,
+                                "member %s: b = %g m, h = %g m, l = %g m must be > 0", m->name,
+                                m->b_m, m->h_m, m->l_m);
         if (!positive(m->t_m) || 2 * m->t_m >= fmin(m->b_m, m->h_m))
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL,
-                                  "member %s: thickness t = %g m must be > 0 and < min(b, h)/2 "
-                                  "= %g m", m->name, m->t_m, fmin(m->b_m, m->h_m) / 2));
+            return member_error(err, m->name,
+                                "member %s: thickness t = %g m must be > 0 and < min(b, h)/2 "
+                                "= %g m", m->name, m->t_m, fmin(m->b_m, m->h_m) / 2);
         if (m->count < 1 || m->count > 2)
-            return aems_error_member(err, m->name, aems_error_set(err, AEMS_EINVAL, "member %s: count %d must be 1 or 2",
-                                  m->name, m->count));
+            return member_error(err, m->name, "member %s: count %d must be 1 or 2",
+                                m->name, m->count);
     }
     const aems_fe_material *mat = &in->material;
     if (!positive(mat->density_kg_m3) || !positive(mat->e_Pa) || !positive(mat->sy_Pa))
