@@ -19,4 +19,16 @@ grep -q '4.8</element-size>' "$tmp/fine.xml" || fail "example has no element-siz
 "$AEMS" run "$tmp/fine.xml" -o "$tmp/b" >"$tmp/b.txt" 2>&1 || fail "aems run (4.8 mm) exited $?"
 grep -q "mesh .*FE mass 1025 kg = m1 + m2$" "$tmp/b.txt" || { cat "$tmp/b.txt"; fail "4.8 mm: mesh line"; }
 grep -q "fold half-wavelength" "$tmp/b.txt" && fail "4.8 mm warned"
+# a design that gives no element size (issue 16): H/5 of k2p floored to 0.1 mm = 4.8 mm,
+# said on the mesh line, in summary.json, and the same deck as an explicit 4.8 mm
+sed '/<element-size/d' examples/paper-validation.xml >"$tmp/auto.xml"
+grep -q '<element-size' "$tmp/auto.xml" && fail "auto.xml still gives an element size"
+"$AEMS" run "$tmp/auto.xml" -o "$tmp/c" --format lsdyna >"$tmp/c.txt" 2>&1 || { cat "$tmp/c.txt"; fail "aems run (auto) exited $?"; }
+grep -qF "element size 4.8 mm = H/5 of k2p (H = 24.09 mm), floored to 0.1 mm: the design gives none" "$tmp/c.txt" ||
+  { cat "$tmp/c.txt"; fail "auto: mesh line"; }
+grep -q "fold half-wavelength" "$tmp/c.txt" && fail "auto size warned"
+grep -q '"element_size_m":[[:space:]]*0.0048' "$tmp/c/summary.json" || fail "auto: summary.json element_size_m"
+"$AEMS" run "$tmp/fine.xml" -o "$tmp/d" --format lsdyna >/dev/null 2>&1 || fail "aems run (4.8 mm, lsdyna) exited $?"
+DECK_SAME_DESIGN=any sh tests/deck_same.sh "$tmp/c/aems_crash.k" "$tmp/d/aems_crash.k" >/dev/null ||
+  fail "auto: the deck differs from the explicit 4.8 mm one"
 echo "t_mesh_fold_warning: ok"

@@ -126,7 +126,9 @@ typedef struct aems_design_export {
                                     * layout file (a '/' or ".xml"; a design file's relative
                                     * path is resolved against its folder) */
     unsigned formats;              /* AEMS_FORMAT_* bits (default all) */
-    double element_size_m;         /* shell element size (default 0.01 m) */
+    double element_size_m;         /* shell element size; 0 = not given: H/5 of the member with
+                                    * the shortest fold half-wavelength, floored to 0.1 mm
+                                    * (issue 16; the built-in case gives 0.01 m) */
     aems_unit_system units;        /* unit system of the decks, parsed at load time (units.h;
                                     * AEMS_UNITS_DEFAULT: each format its own) */
     double wall_gap_m;             /* gap between the bumper and the rigid wall (1 mm) */

@@ -200,6 +200,11 @@ void aems_column_input_table5(aems_column_input *in);
  * t_end 0.2 s, title "Paper validation case (Tables 4 and 5)". */
 void aems_fe_input_default(aems_fe_input *in);
 
+/* The element size of a design that gives none (issue 16): 5 elements per fold
+ * half-wavelength H of the member with the shortest H, floored to 0.1 mm; name (nullable)
+ * receives that member. */
+double aems_pipeline_fold_element_size(const aems_fe_input *in, const char **name);
+
 /* ---- the steps: aems_pipeline_compute runs them in order, and every command of the CLI
  * (src/cli/) runs the ones it needs (docs/architecture.md) ---- */
 

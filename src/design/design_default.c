@@ -41,7 +41,7 @@ void aems_design_init(aems_design *d)
     d->columns.gauge.rounding = AEMS_ROUND_NEAREST;
     snprintf(d->export_.layout, sizeof d->export_.layout, "%s", "front-half");
     d->export_.formats = AEMS_FORMAT_ALL;
-    d->export_.element_size_m = 0.01;
+    d->export_.element_size_m = 0; /* not given: from the fold half-wavelength (issue 16) */
     d->export_.units = AEMS_UNITS_DEFAULT;
     d->export_.wall_gap_m = 1e-3;
     d->output.history_dt_s = 1e-4;
@@ -98,6 +98,7 @@ void aems_design_default(aems_design *d)
     d->lms.e_restitution = 0.5;
     d->lms.v_lock_m_per_s = 1e-5;
     d->lms.t_end_s = 0.2;
+    d->export_.element_size_m = 0.01; /* Table 5's 10 mm (2.41 elements per H: warned) */
     d->lms.spring[0] = (aems_spring_params){.lc_m = 0.35, .p = 0.01, .q = 0.015, .s = 3.0};
     d->lms.spring[1] = (aems_spring_params){.lc_m = 0.75, .p = 0.02, .q = 0.025, .s = 3.0};
     d->columns.material.sy_Pa = 180e6;

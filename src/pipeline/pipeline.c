@@ -142,6 +142,28 @@ int aems_pipeline_sweep_config(const aems_design *d, aems_sweep_config *cfg, aem
     return rc;
 }
 
+/* The element size that gives 5 elements per fold half-wavelength H = 0.99 t^(1/3) C^(2/3)
+ * (C = (b + h)/2, the crush model's formula) of the member with the shortest H, floored to a
+ * multiple of 0.1 mm (the smallest size a design may give); `name` (nullable) receives that
+ * member's name. Built-in case at t = 1 mm: H = 24.09 mm, 4.8 mm. */
+double aems_pipeline_fold_element_size(const aems_fe_input *in, const char **name)
+{
+    double h_min = INFINITY;
+    for (size_t i = 0; i < in->n_members; i++) {
+        const aems_fe_member *fm = &in->member[i];
+        double h = aems_crush_fold_half_wavelength_m(fm->t_m, 0.5 * (fm->b_m + fm->h_m));
+        if (h < h_min) {
+            h_min = h;
+            if (name)
+                *name = fm->name;
+        }
+    }
+    if (!isfinite(h_min))
+        return 0.01;
+    double s = floor(h_min / 5.0 / 1e-4 + 1e-9) * 1e-4;
+    return s < 1e-4 ? 1e-4 : s;
+}
+
 /* The FE model input: LMS masses and speed, the members at their gauge thickness, the
  * design's material with a bilinear plastic curve (Sy at 0, Su at 0.2 and 1.0 plastic
  * strain; flat at Sy when Su is not given). */
@@ -187,6 +209,8 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
                                                 : AEMS_FE_RATE_D_MILD_STEEL_PER_S;
     fm->rate_q = mat->fe_rate_q > 0 ? mat->fe_rate_q : AEMS_FE_RATE_Q_MILD_STEEL;
     in->element_size_m = d->export_.element_size_m;
+    if (in->element_size_m == 0) /* not given (issue 16): >= 5 elements per fold */
+        in->element_size_m = aems_pipeline_fold_element_size(in, NULL);
     in->gap_m = d->export_.wall_gap_m;
     in->motion = d->export_.motion ? AEMS_FE_MOTION_FREE : AEMS_FE_MOTION_AXIAL;
     in->t_end_s = d->lms.t_end_s;
@@ -294,6 +318,9 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
     aems_error e;
     aems_layout layout;
     int rc = aems_pipeline_fe_input(&r->design, &r->tuning, &r->columns, &r->fe_in, &e);
+    int size_from_h = r->design.export_.element_size_m == 0;
+    if (rc == AEMS_OK && size_from_h) /* summary.json and the report show the size used */
+        r->design.export_.element_size_m = r->fe_in.element_size_m;
     if (rc == AEMS_OK)
         rc = aems_layout_load(r->design.export_.layout, &layout, &e);
     if (rc == AEMS_OK)
@@ -322,7 +349,11 @@ static int build_mesh(aems_pipeline_result *r, aems_error *err)
             h_min = h, h_name = fm->name;
     }
     char mesh_warn[256] = "";
-    if (isfinite(h_min) && s > h_min / 5.0 * (1 + 1e-9))
+    if (size_from_h)
+        snprintf(mesh_warn, sizeof mesh_warn, "; element size %.4g mm = H/5 of %s (H = %.4g "
+                 "mm), floored to 0.1 mm: the design gives none", s * 1e3, h_name,
+                 h_min * 1e3);
+    else if (isfinite(h_min) && s > h_min / 5.0 * (1 + 1e-9))
         snprintf(mesh_warn, sizeof mesh_warn, "; warning: element size %.4g mm is %.2f elements "
                  "per fold half-wavelength H = %.4g mm of %s (crash practice: >= 5, <= %.3g mm)",
                  s * 1e3, h_min / s, h_min * 1e3, h_name, h_min / 5.0 * 1e3);
