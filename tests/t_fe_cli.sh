@@ -25,6 +25,8 @@ for f in fe.json fe_history.csv fe_report.html; do
   [ -s "$tmp/out/$f" ] || fail "no $f"
 done
 grep -q '^crash mode  *CM2  *CM1$' "$tmp/fe.txt" || fail "crash mode line is not FE CM2, LMS CM1"
+grep -q '^  Engine wall time: 9.28 s per simulated ms (1856.00 s for 200 ms)$' "$tmp/fe.txt" ||
+  fail "no wall time per simulated ms line"
 $PY - "$tmp/out" <<'PYEOF' || fail "fe.json values"
 import csv, json, sys, xml.dom.minidom
 d = sys.argv[1]
@@ -38,6 +40,10 @@ assert sv["name"] == "OpenRadioss" and sv["completed"] is True, sv
 assert sv["starter_errors"] == 0 and sv["starter_warnings"] == 5, sv
 close(sv["wall_s"], 4.43 + 1856.0, 1e-9, "wall_s")
 assert sv["cycles"] == 162625
+# cost (issue 16 item 5), hand-read in aems_crash_0001.out: "ELAPSED TIME     =       1856.00 s"
+# and the last cycle line "162600   200.0 ..." (ms): 1856.00 / 200.0 = 9.28 s per simulated ms
+close(sv["engine_t_end_s"], 0.2, 1e-12, "engine_t_end_s")
+close(sv["wall_s_per_ms"], 9.28, 1e-12, "wall_s_per_ms")
 r1, r2 = j["regions"]
 assert r1["region"] == 1 and r2["region"] == 2
 # FE: hand-read from the run's CSV (tests/test_feresults.c)

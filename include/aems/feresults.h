@@ -198,6 +198,10 @@ typedef struct aems_fe_results {
     char note[512];                          /* what was assumed (crush-2 without bumper) */
     /* LS-DYNA ASCII files found in DIR (aems_lsascii_kind order): output times read, 0 absent */
     size_t lsascii_rows[AEMS_LSASCII_N];
+    /* --- additive (issue 16 item 5): the Engine's simulated time, its listing's last cycle
+     * line in SI (NAN without it); wall_s_per_ms = engine_wall_s / (this in ms) */
+    double engine_t_end_s;
+    double wall_s_per_ms;                    /* NAN unknown */
 } aems_fe_results;
 
 /* Read DIR (files above) and compute the comparison. AEMS_ENOTFOUND when DIR holds no time

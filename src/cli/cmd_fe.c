@@ -53,6 +53,10 @@ static void print_summary(const aems_fe_results *r)
                l->completed ? "NORMAL TERMINATION" : "not completed", l->cycles, l->engine_wall_s);
     else
         printf("  Engine: no listing aems_crash_0001.out (completion unknown)\n");
+    if (isfinite(r->wall_s_per_ms))
+        printf("  Engine wall time: %.3g s per simulated ms (%.2f s for %.4g ms)\n",
+               r->wall_s_per_ms, l->engine_wall_s,
+               l->engine_wall_s / r->wall_s_per_ms);
     printf("%-40s %10s %10s %10s %10s\n", "quantity", "unit", "FE", "LMS", "FE - LMS");
     for (size_t i = 0; i < r->n_diffs; i++) {
         const aems_fe_diff *d = &r->diff[i];

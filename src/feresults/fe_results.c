@@ -580,6 +580,20 @@ static long find_node(const aems_th *th, long id, const char *var)
     return -1;
 }
 
+/* The solver's cost (issue 16 item 5): Engine wall time per simulated ms. The simulated time
+ * is the Engine listing's last cycle line ("162600   200.0 ..." in the shared run), else the
+ * time history's last row (its last sample may fall short of t_end: 199.8 of 200 ms there). */
+static void solver_cost(aems_fe_results *r, const aems_th *th, double T)
+{
+    const aems_fe_listing *l = &r->listing;
+    r->engine_t_end_s = isfinite(l->t_last) ? l->t_last * T : NAN;
+    double t_s = r->engine_t_end_s;
+    if (!(t_s > 0) && th->n_rows)
+        t_s = th->v[(th->n_rows - 1) * th->n_cols] * T;
+    r->wall_s_per_ms = isfinite(l->engine_wall_s) && t_s > 0 ? l->engine_wall_s / (t_s * 1e3)
+                                                             : NAN;
+}
+
 int aems_fe_read_dir(const char *dir, aems_fe_results *r, aems_error *err)
 {
     memset(r, 0, sizeof *r);
@@ -611,6 +625,7 @@ int aems_fe_read_dir(const char *dir, aems_fe_results *r, aems_error *err)
     snprintf(r->units, sizeof r->units, "%s", d->units);
     const double L = d->len_m, T = d->time_s, M = d->mass_kg;
     const double F = M * L / (T * T), E = M * L * L / (T * T), V = L / T, A = L / (T * T);
+    solver_cost(r, &th, T);
     r->node_engine = d->hist[0];
     r->node_body = d->hist[1];
     r->node_bumper = d->n_hist > 2 ? d->hist[2] : -1;

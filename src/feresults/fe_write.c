@@ -44,6 +44,8 @@ static cJSON *results_json(const aems_fe_results *r)
     add_num(s, "t_end_s", t_end_s);
     add_num(s, "wall_s_per_simulated_ms",
             isfinite(l->engine_wall_s) && t_end_s > 0 ? l->engine_wall_s / (t_end_s * 1e3) : NAN);
+    add_num(s, "engine_t_end_s", r->engine_t_end_s);
+    add_num(s, "wall_s_per_ms", r->wall_s_per_ms);
     add_num(s, "energy_error_last", l->energy_error_last);
     cJSON *w = cJSON_AddArrayToObject(s, "starter_messages");
     for (int pass = 0; pass < 2; pass++) {

@@ -598,6 +598,7 @@ static void fe_tables(const aems_fe_results *r, rpt_table *t)
     FE_ROW("wall time Starter + Engine (s)", "%.2f",
            (isfinite(l->starter_wall_s) ? l->starter_wall_s : 0) +
                (isfinite(l->engine_wall_s) ? l->engine_wall_s : 0));
+    FE_ROW("Engine wall time per simulated ms (s)", "%.3g", r->wall_s_per_ms);
     FE_ROW("cycles", "%ld", l->cycles);
     FE_ROW("energy error at the last cycle (%)", "%.2f", 100.0 * l->energy_error_last);
     FE_ROW("(IE + KE) / KE0 at the end", "%.4f", r->energy_ratio_end_fe);
