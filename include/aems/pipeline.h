@@ -22,6 +22,7 @@
 #include "aems/crush.h"
 #include "aems/design.h"
 #include "aems/error.h"
+#include "aems/fe_study.h"
 #include "aems/export.h"
 #include "aems/feresults.h"
 #include "aems/layout.h"
@@ -320,6 +321,30 @@ typedef struct aems_pipeline_files {
  * formats). files (nullable) receives the list. */
 int aems_pipeline_write(const aems_pipeline_result *r, const char *outdir,
                         aems_pipeline_files *files, aems_error *err);
+
+
+/* 12. Member crush decks and the mesh study (include/aems/fe_study.h, docs/fe-study.md,
+ * `aems fe --members OUT`, `aems fe --mesh-study OUT`, issue 16 items 4 and 5). */
+/* The member crush decks of a computed pipeline result (struct aems_pipeline_result, with
+ * its crush check): OUT/members/<name>/aems_crash.k and OUT/members.json (folders created,
+ * each file written atomically). element_size_m <= 0: the full deck's size. o: the deck
+ * options (provenance). AEMS_EINVAL without a crush check or a closing speed. */
+int aems_pipeline_member_decks(const struct aems_pipeline_result *r, const char *out_dir,
+                               double element_size_m, const aems_export_options *o,
+                               aems_member_decks *decks, aems_error *err);
+
+/* The mesh study of a computed pipeline result: OUT/size-K/aems_crash.k (K = 1..3, element
+ * sizes H/5, 2H/5, 4H/5 of the shortest H), the member crush decks (OUT/members/...) and the
+ * manifests OUT/mesh_study.json and OUT/members.json. */
+int aems_pipeline_mesh_study(const struct aems_pipeline_result *r, const char *out_dir,
+                             const aems_export_options *o, aems_mesh_study *study,
+                             aems_error *err);
+
+/* `aems fe OUT` on such a folder: the mesh study (when OUT/mesh_study.json exists; ms->present
+ * 0 otherwise), the member crush tests of OUT/members.json, then OUT/fe.json and
+ * OUT/fe_report.html (aems_fe_study_write). AEMS_ENOTFOUND without members.json. */
+int aems_pipeline_fe_study(const char *dir, aems_member_crush_set *mc, aems_mesh_study_set *ms,
+                           aems_error *err);
 
 #ifdef __cplusplus
 }

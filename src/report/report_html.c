@@ -68,6 +68,25 @@ static void table(xmlNodePtr body, const rpt_table *t)
     }
 }
 
+int rpt_tables_page(const char *title, const char *intro, const char *source,
+                    const rpt_table *t, size_t n, char **out, size_t *len, aems_error *err)
+{
+    xmlDocPtr doc = xmlNewDoc((const xmlChar *)"1.0");
+    if (!doc)
+        return aems_error_set(err, AEMS_ENOMEM, "out of memory");
+    xmlNodePtr html = xmlNewNode(NULL, (const xmlChar *)"html");
+    xmlDocSetRootElement(doc, html);
+    xmlSetNs(html, xmlNewNs(html, (const xmlChar *)XHTML_NS, NULL));
+    xmlNodePtr body = add(html, "body", NULL);
+    add(body, "h1", title);
+    add(body, "p", intro);
+    for (size_t i = 0; i < n; i++)
+        table(body, &t[i]);
+    int rc = rpt_render_page(body, title, source, out, len, err);
+    xmlFreeDoc(doc);
+    return rc;
+}
+
 static void missing(xmlNodePtr body, const aems_pipeline_result *r, int stage)
 {
     char buf[AEMS_ERROR_MSG_MAX + 64];
@@ -558,7 +577,7 @@ static void fe_series(aems_plot *p, const char *label, const double *x, const do
         series(p, label, x, y, n, dashed);
 }
 
-static void fe_cell(char *c, double v, const char *fmt)
+void rpt_num_cell(char *c, double v, const char *fmt)
 {
     if (isfinite(v))
         snprintf(c, RPT_CELL, fmt, v);
@@ -617,10 +636,10 @@ static void fe_tables(const aems_fe_results *r, rpt_table *t)
         char (*c)[RPT_CELL] = d->cell[d->n_rows++];
         snprintf(c[0], RPT_CELL, "%s", q->quantity);
         snprintf(c[1], RPT_CELL, "%s", q->unit);
-        fe_cell(c[2], q->fe * q->scale, "%.4g");
-        fe_cell(c[3], q->lms * q->scale, "%.4g");
-        fe_cell(c[4], (q->fe - q->lms) * q->scale, "%.4g");
-        fe_cell(c[5], q->lms != 0 ? 100.0 * (q->fe - q->lms) / fabs(q->lms) : NAN, "%.1f");
+        rpt_num_cell(c[2], q->fe * q->scale, "%.4g");
+        rpt_num_cell(c[3], q->lms * q->scale, "%.4g");
+        rpt_num_cell(c[4], (q->fe - q->lms) * q->scale, "%.4g");
+        rpt_num_cell(c[5], q->lms != 0 ? 100.0 * (q->fe - q->lms) / fabs(q->lms) : NAN, "%.1f");
     }
     char (*c)[RPT_CELL] = d->cell[d->n_rows++];
     snprintf(c[0], RPT_CELL, "crash mode");
@@ -646,10 +665,10 @@ static void fe_tables(const aems_fe_results *r, rpt_table *t)
         char (*mc)[RPT_CELL] = m->cell[m->n_rows++];
         snprintf(mc[0], RPT_CELL, "%s", r->member[i].name);
         snprintf(mc[1], RPT_CELL, "%d", r->member[i].region);
-        fe_cell(mc[2], r->member[i].energy_J_fe * 1e-3, "%.3f");
-        fe_cell(mc[3], r->member[i].mean_force_N_fe * 1e-3, "%.2f");
-        fe_cell(mc[4], r->member[i].section_force_mean_N_fe * 1e-3, "%.2f");
-        fe_cell(mc[5], r->member[i].pm_dynamic_N_crush * 1e-3, "%.2f");
+        rpt_num_cell(mc[2], r->member[i].energy_J_fe * 1e-3, "%.3f");
+        rpt_num_cell(mc[3], r->member[i].mean_force_N_fe * 1e-3, "%.2f");
+        rpt_num_cell(mc[4], r->member[i].section_force_mean_N_fe * 1e-3, "%.2f");
+        rpt_num_cell(mc[5], r->member[i].pm_dynamic_N_crush * 1e-3, "%.2f");
     }
 }
 

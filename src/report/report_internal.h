@@ -59,4 +59,12 @@ struct aems_template_vars;
 int rpt_render_buffer(const char *rel, const struct aems_template_vars *v, char **out,
                       size_t *len, aems_error *err);
 
+/* A number cell with fmt, "-" when v is not finite. */
+void rpt_num_cell(char *c, double v, const char *fmt);
+
+/* A page of tables (fe_report.html of a member-crush / mesh-study folder): h1 `title`, a
+ * paragraph `intro`, the n tables; rendered through rpt_render_page. */
+int rpt_tables_page(const char *title, const char *intro, const char *source,
+                    const rpt_table *t, size_t n, char **out, size_t *len, aems_error *err);
+
 #endif
