@@ -434,6 +434,7 @@ static void test_motion(void **state)
     char *s = variant(NULL, "", "");
     assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
     assert_int_equal(d.export_.motion, 0);
+    assert_int_equal(d.export_.trigger, 0);
     free(s);
     s = variant(NULL, "", "  <export><motion>free</motion></export>\n");
     assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
@@ -442,6 +443,15 @@ static void test_motion(void **state)
     s = variant(NULL, "", "  <export><motion>axial</motion></export>\n");
     assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
     assert_int_equal(d.export_.motion, 0);
+    free(s);
+    /* and the trigger (issue 16): none by default, dents when asked, another word refused */
+    s = variant(NULL, "", "  <export><trigger>dents</trigger></export>\n");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_OK);
+    assert_int_equal(d.export_.trigger, 1);
+    free(s);
+    s = variant(NULL, "", "  <export><trigger>notch</trigger></export>\n");
+    assert_int_equal(load_text(s, &d, &g, &e), AEMS_EPARSE);
+    assert_true(g.n >= 1 && strstr(g.items[0].message, "trigger"));
     free(s);
     s = variant(NULL, "", "  <export><motion>sideways</motion></export>\n");
     int line = 1;

@@ -185,6 +185,53 @@ static void test_interface_rings(void **state)
     aems_mesh_free(m);
 }
 
+/* Issue 16's optional trigger: off by default (no ring); on, k2p's ring nearest H/2 =
+ * 12.05 mm behind its front at 5 mm rows (750 mm / 150) is ring 2; its face nodes move by
+ * t = 1 mm, inwards on the y sides, outwards on the z sides, corners stay; k1p (not a front
+ * member) has none; every other ring is where it was. */
+static void test_trigger(void **state)
+{
+    (void)state;
+    aems_mesh *off = build("front-half", 0.005);
+    const aems_mesh_part *k2p0 = aems_mesh_part_get(off, 0);
+    assert_int_equal(aems_mesh_trigger_ring(off, k2p0), -1);
+    aems_fe_input in = *aems_mesh_input(off);
+    in.trigger = 1;
+    aems_layout l;
+    assert_int_equal(aems_layout_builtin("front-half", &l, NULL), AEMS_OK);
+    aems_mesh *m = NULL;
+    assert_int_equal(aems_mesh_build(&in, &l, &m, NULL), AEMS_OK);
+    const aems_mesh_part *k2p = aems_mesh_part_get(m, 0), *k1p = aems_mesh_part_get(m, 1);
+    assert_int_equal(k2p->n_rows, 150);
+    assert_int_equal(aems_mesh_trigger_ring(m, k2p), 2);
+    assert_int_equal(aems_mesh_trigger_ring(m, k1p), -1);
+    assert_int_equal(aems_mesh_trigger_ring(m, aems_mesh_part_get(m, 2)), 2); /* k2pp */
+    int nb = k2p->nb, nh = k2p->nh, moved = 0;
+    for (int r = 0; r <= k2p->n_rows; r++)
+        for (int j = 0; j < k2p->n_circ; j++) {
+            double a[3], b[3];
+            aems_mesh_node_xyz(off, aems_mesh_ring_node(off, k2p0, r, j), a);
+            aems_mesh_node_xyz(m, aems_mesh_ring_node(m, k2p, r, j), b);
+            double dy = b[1] - a[1], dz = b[2] - a[2];
+            assert_true(a[0] == b[0]);
+            if (r != 2 || j == 0 || j == nb || j == nb + nh || j == 2 * nb + nh) {
+                assert_true(dy == 0 && dz == 0);
+                continue;
+            }
+            moved++;
+            int yside = (j > nb && j < nb + nh) || j > 2 * nb + nh;
+            if (yside) /* inwards: towards the axis y = yc */
+                assert_true(fabs(fabs(dy) - 0.001) < 1e-15 && dz == 0 &&
+                            (a[1] - k2p->yc_m) * dy < 0);
+            else /* outwards */
+                assert_true(fabs(fabs(dz) - 0.001) < 1e-15 && dy == 0 &&
+                            (a[2] - k2p->zc_m) * dz > 0);
+        }
+    assert_int_equal(moved, k2p->n_circ - 4);
+    aems_mesh_free(m);
+    aems_mesh_free(off);
+}
+
 static int cmp_edge(const void *a, const void *b)
 {
     const long *x = a, *y = b;
@@ -435,7 +482,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_counts_closed_form), cmocka_unit_test(test_areas_and_aspect),
-        cmocka_unit_test(test_interface_rings),    cmocka_unit_test(test_watertight),
+        cmocka_unit_test(test_interface_rings), cmocka_unit_test(test_trigger),    cmocka_unit_test(test_watertight),
         cmocka_unit_test(test_mass_balance),       cmocka_unit_test(test_mass_excess),
         cmocka_unit_test(test_design_layout_mismatch), cmocka_unit_test(test_layout_xml),
         cmocka_unit_test(test_million_elements),   cmocka_unit_test(test_units),

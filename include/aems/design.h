@@ -138,6 +138,8 @@ typedef struct aems_design_export {
     /* --- additive field (issue 16) --- */
     int motion;                    /* aems_fe_motion of aems/mesh.h: <motion>axial|free</motion>,
                                     * 0 axial (default), 1 free */
+    int trigger;                   /* <trigger>none|dents</trigger>: 0 none (default), 1 the
+                                    * front members' dents (aems_mesh_trigger_ring) */
 } aems_design_export;
 
 typedef struct aems_design_output {

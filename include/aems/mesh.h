@@ -102,6 +102,8 @@ typedef struct aems_fe_input {
     double t_end_s;           /* termination time of the crash run */
     aems_unit_system units;
     aems_fe_motion motion;    /* AXIAL (default) or FREE */
+    int trigger;              /* 1: crush-initiation dents in each tube's front member
+                               * (aems_mesh_trigger_ring); 0 (default): none */
 } aems_fe_input;
 
 /* Check every field (finite, positive sizes, 2t < min(b, h), regions, unique names,
@@ -196,6 +198,14 @@ int aems_mesh_tie_ring(const aems_mesh *m, const aems_mesh_part *p, aems_ref_nod
  * x = gap) and the tubes' front (bumper thickness + the thickest first member, 0 without a
  * bumper); 0 for the body. */
 double aems_mesh_joint_gap(const aems_mesh *m, aems_ref_node which);
+
+/* The optional trigger (aems_fe_input.trigger, issue 16): in the first member of each tube,
+ * the ring nearest H/2 behind its front (H = 0.99 t^(1/3) C^(2/3), the fold half-wavelength;
+ * at least ring 1, at most n_rows - 1) has its face nodes (corners excluded) moved by one
+ * wall thickness t: inwards on the h faces (the y sides), outwards on the b faces (the z
+ * sides), the alternating dents that start the progressive (symmetric) folding mode at the
+ * front. Returns that ring, or -1 (trigger off, not a front member, or fewer than 2 rows). */
+int aems_mesh_trigger_ring(const aems_mesh *m, const aems_mesh_part *p);
 
 /* SI coordinates of any node id (1..node_count); returns AEMS_EINVAL for a bad id. */
 int aems_mesh_node_xyz(const aems_mesh *m, long id, double xyz[3]);

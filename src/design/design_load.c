@@ -1013,6 +1013,15 @@ static void read_export(loader *L, xmlNodePtr root, aems_design *d)
             diag_el(L, mo, "element 'motion': '%s' is neither axial (the engine and body held to "
                     "x motion, the LMS's assumption) nor free", t);
     }
+    xmlNodePtr tr = child(ex, "trigger"); /* issue 16: crush-initiation dents, off by default */
+    if (tr && !is_bad(L, tr)) {
+        char t[16];
+        text_of(L, tr, t, sizeof t);
+        if (!strcmp(t, "none") || !strcmp(t, "dents"))
+            e->trigger = !strcmp(t, "dents");
+        else
+            diag_el(L, tr, "element 'trigger': '%s' is neither none nor dents", t);
+    }
 }
 
 /* <crush>: the crush check in the verdict, its tolerance, the rate law (issue 13). */

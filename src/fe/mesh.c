@@ -2,6 +2,7 @@
  * implicit: a few numbers per part, every node and element computed from its index, so that
  * exporters stream models of any size in constant memory. Numbering: see mesh.h. */
 #include "aems/mesh.h"
+#include "aems/crush.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -361,8 +362,9 @@ int aems_mesh_build(const aems_fe_input *in, const aems_layout *layout, aems_mes
     return AEMS_OK;
 }
 
-/* Position of node j of ring r of a member part (its own section and x spacing). */
-static void ring_xyz(const aems_mesh_part *p, int r, int j, double xyz[3])
+/* Position of node j of ring r of a member part (its own section and x spacing), with the
+ * trigger's dents on its trigger ring. */
+static void ring_xyz(const aems_mesh *m, const aems_mesh_part *p, int r, int j, double xyz[3])
 {
     xyz[0] = r == p->n_rows ? p->x1_m : p->x0_m + (p->x1_m - p->x0_m) * r / p->n_rows;
     double y0 = p->yc_m - p->bm_m / 2, z0 = p->zc_m - p->hm_m / 2;
@@ -380,6 +382,13 @@ static void ring_xyz(const aems_mesh_part *p, int r, int j, double xyz[3])
     } else {                           /* left face (y-), -z */
         xyz[1] = y0;
         xyz[2] = z0 + p->hm_m - dh * (j - 2 * nb - nh);
+    }
+    if (r == aems_mesh_trigger_ring(m, p)) { /* dents: face nodes, corners excluded */
+        double d = p->thickness_m;
+        if ((j > nb && j < nb + nh) || j > 2 * nb + nh)  /* y sides: inwards */
+            xyz[1] += xyz[1] > p->yc_m ? -d : d;
+        else if ((j > 0 && j < nb) || (j > nb + nh && j < 2 * nb + nh)) /* z sides: out */
+            xyz[2] += xyz[2] > p->zc_m ? d : -d;
     }
 }
 
@@ -406,7 +415,7 @@ void aems_mesh_part_node(const aems_mesh *m, const aems_mesh_part *p, long k, lo
         return;
     }
     int first_ring = m->prev[p - m->part] >= 0 ? 1 : 0;
-    ring_xyz(p, (int)(k / p->n_circ) + first_ring, (int)(k % p->n_circ), xyz);
+    ring_xyz(m, p, (int)(k / p->n_circ) + first_ring, (int)(k % p->n_circ), xyz);
 }
 
 void aems_mesh_part_element(const aems_mesh *m, const aems_mesh_part *p, long k, long *id,
@@ -491,6 +500,18 @@ static int last_in_tube(const aems_mesh *m, size_t i)
 {
     const aems_mesh_part *p = &m->part[i], *q = i + 1 < m->n_parts ? &m->part[i + 1] : NULL;
     return !q || q->kind != AEMS_PART_MEMBER || q->tube != p->tube || q->instance != p->instance;
+}
+
+int aems_mesh_trigger_ring(const aems_mesh *m, const aems_mesh_part *p)
+{
+    if (!m->in.trigger || p->kind != AEMS_PART_MEMBER || p->n_rows < 2 ||
+        !first_in_tube(m, (size_t)(p - m->part)))
+        return -1;
+    const aems_fe_member *mb = &m->in.member[p->member];
+    double H = aems_crush_fold_half_wavelength_m(mb->t_m, 0.5 * (mb->b_m + mb->h_m));
+    double row = (p->x1_m - p->x0_m) / p->n_rows;
+    int r = (int)lround(0.5 * H / row);
+    return r < 1 ? 1 : r > p->n_rows - 1 ? p->n_rows - 1 : r;
 }
 
 int aems_mesh_tie_ring(const aems_mesh *m, const aems_mesh_part *p, aems_ref_node which)

@@ -213,6 +213,7 @@ int aems_pipeline_fe_input(const aems_design *d, const aems_lms_tuning *t,
         in->element_size_m = aems_pipeline_fold_element_size(in, NULL);
     in->gap_m = d->export_.wall_gap_m;
     in->motion = d->export_.motion ? AEMS_FE_MOTION_FREE : AEMS_FE_MOTION_AXIAL;
+    in->trigger = d->export_.trigger != 0;
     in->t_end_s = d->lms.t_end_s;
     in->units = d->export_.units; /* parsed at load time */
     if (!aems_units_name(in->units)) /* a design built by hand */
