@@ -57,6 +57,22 @@ def matsum(path, parts, times, ie):
     open(path, "w").write(s)
 
 
+def secforc(path, sections, times, fx):
+    """sections: [(id, title)]; fx[j][k]: x-force of section k at times[j] (deck units)."""
+    s = HEAD + legend(sections)
+    s += (" line#1  section#     time        x-force     y-force     z-force    magnitude\n"
+          " line#2  resultant  moments       x-moment    y-moment    z-moment   magnitude\n"
+          " line#3  centroids                x           y           z            area  \n")
+    for j, t in enumerate(times):
+        for k, (sid, _) in enumerate(sections):
+            f = fx[j][k]
+            s += "%12d%15.5E" % (sid, t) + "%15.4E%12.4E%12.4E%12.4E\n" % (f, 0.0, 0.0, abs(f))
+            s += "global system              " + "%15.4E%12.4E%12.4E%12.4E\n" % (0.0, 0.0, 0.0, 0.0)
+            s += " " * 27 + "%15.4E%12.4E%12.4E%12.4E\n" % (0.0, 0.0, 0.0, 1.0)
+            s += "\n"
+    open(path, "w").write(s)
+
+
 def deck_info(path):
     """History node ids and (part id, title) of an aems LS-DYNA deck."""
     lines = open(path).read().split("\n")

@@ -123,6 +123,10 @@ hist, parts = f.deck_info(d + "/aems_crash.k")
 times = [0.1 * j for j in range(101)]
 f.nodout(d + "/nodout", hist, times, [[0.0, -0.5 * j] for j in range(101)])
 f.rwforc(d + "/rwforc", times, [0.0, 100.0] + [40.0] * 99)
+# the section force (secforc, section id = part id 1, compression = -FX) the same profile,
+# with matsum naming the part: its mean is 40.4 kN as well
+f.matsum(d + "/matsum", parts, times, [[0.0] for j in range(101)])
+f.secforc(d + "/secforc", [(1, "k1p section")], times, [[0.0], [-100.0]] + [[-40.0]] * 99)
 PYEOF
 "$AEMS" fe "$tmp/m" >"$tmp/r1.txt" 2>&1 || fail "aems fe read-back: $(cat "$tmp/r1.txt")"
 grep -q "(1 of 4 with results)" "$tmp/r1.txt" || fail "no '1 of 4' line: $(cat "$tmp/r1.txt")"
@@ -140,6 +144,7 @@ close(k["first_peak_N_fe"], 100e3, 1e-6, "first peak")
 close(k["crush_at_first_peak_m_fe"], 0.5e-3, 1e-12, "crush at peak")
 close(k["mean_force_N_fe"], 40.4e3, 1e-6, "mean")
 close(k["crush_max_m_fe"], 0.05, 1e-12, "crush max")
+close(k["section_force_mean_N_fe"], 40.4e3, 1e-6, "section mean (secforc)")
 close(k["first_peak_over_pcr"], 100e3 / k["pcr_N"], 1e-12, "peak / Pcr")
 close(k["mean_over_pm_dynamic"], 40.4e3 / k["pm_dynamic_N"], 1e-12, "mean / Pm")
 close(k["mean_over_fs_share"], 40.4e3 / k["fs_share_N"], 1e-12, "mean / Fs share")

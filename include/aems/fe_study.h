@@ -90,6 +90,8 @@ typedef struct aems_member_crush_fe {
                                       * crush is below 2H (the first fold) */
     double crush_at_peak_m;
     double mean_N;                   /* (1/δmax) ∫ F dδ of the wall force over the crush */
+    double section_mean_N;           /* the same of the section force (LS-DYNA secforc, with
+                                      * matsum); NAN without */
     double peak_over_pcr, mean_over_pm, mean_over_fs_share;
 } aems_member_crush_fe;
 

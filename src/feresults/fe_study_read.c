@@ -106,6 +106,9 @@ static int member_results(const char *dir, aems_member_crush_fe *m, aems_error *
     aems_member_crush_force(r->fe.crush1, r->fe.wall_force, r->fe.n,
                             2.0 * m->deck.fold_half_wavelength_m, &m->peak_N,
                             &m->crush_at_peak_m, &m->mean_N, &m->crush_max_m);
+    for (size_t k = 0; k < r->n_members; k++)
+        if (r->member[k].part_id == 1) /* the tube: the deck's only shell part */
+            m->section_mean_N = r->member[k].section_force_mean_N_fe;
     m->peak_over_pcr = m->peak_N / m->deck.pcr_N;
     m->mean_over_pm = m->mean_N / m->deck.pm_dynamic_N;
     m->mean_over_fs_share = m->mean_N / m->deck.fs_share_N;
@@ -155,6 +158,7 @@ int aems_member_crush_read(const char *dir, aems_member_crush_set *s, aems_error
         d->nodes = (long)num(e, "nodes");
         d->elements = (long)num(e, "elements");
         m->peak_N = m->mean_N = m->crush_max_m = m->crush_at_peak_m = NAN;
+        m->section_mean_N = NAN;
         m->peak_over_pcr = m->mean_over_pm = m->mean_over_fs_share = NAN;
         s->n++;
         if ((rc = member_results(dir, m, err)) != AEMS_OK)
@@ -268,6 +272,7 @@ static cJSON *members_json(const aems_member_crush_set *mc)
         json_add_num(o, "first_peak_over_pcr", m->peak_over_pcr);
         json_add_num(o, "mean_force_N_fe", m->mean_N);
         json_add_num(o, "crush_max_m_fe", m->crush_max_m);
+        json_add_num(o, "section_force_mean_N_fe", m->section_mean_N);
         json_add_num(o, "pm_dynamic_N", m->deck.pm_dynamic_N);
         json_add_num(o, "mean_over_pm_dynamic", m->mean_over_pm);
         json_add_num(o, "fs_region_N", m->deck.fs_region_N);

@@ -18,7 +18,8 @@ static void member_table(const aems_member_crush_set *mc, rpt_table *t)
     static const char *const h[] = {"member", "region", "V (m/s)", "mass (kg)",
                                     "first peak FE (kN)", "P̄cr eq. 17 (kN)", "peak / P̄cr",
                                     "mean FE (kN)", "Pm,dyn (kN)", "mean / Pm,dyn",
-                                    "F̄s,j share (kN)", "mean / F̄s,j share", "results"};
+                                    "F̄s,j share (kN)", "mean / F̄s,j share",
+                                    "mean section force (kN, secforc)", "results"};
     t->n_cols = sizeof h / sizeof h[0];
     for (size_t k = 0; k < t->n_cols; k++)
         snprintf(t->head[k], RPT_CELL, "%s", h[k]);
@@ -38,7 +39,8 @@ static void member_table(const aems_member_crush_set *mc, rpt_table *t)
         rpt_num_cell(c[9], m->mean_over_pm, "%.3f");
         rpt_num_cell(c[10], m->deck.fs_share_N * 1e-3, "%.2f");
         rpt_num_cell(c[11], m->mean_over_fs_share, "%.3f");
-        snprintf(c[12], RPT_CELL, "%s", m->has_results ? m->solver : "not run");
+        rpt_num_cell(c[12], m->section_mean_N * 1e-3, "%.2f");
+        snprintf(c[13], RPT_CELL, "%s", m->has_results ? m->solver : "not run");
     }
 }
 
