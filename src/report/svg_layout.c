@@ -274,7 +274,7 @@ xmlNodePtr aems_svg_fe_layout(const struct aems_mesh *m, const char *id)
     view front = {1, 2, lo[1], hi[1], lo[2], hi[2], L_ML + s * span[0] + L_GAP, side.py0, s};
     view_axes(svg, &top, "top view (x–y, from above)", NULL, NULL);
     view_axes(svg, &side, "side view (x–z, from −y)", NULL, NULL);
-    view_axes(svg, &front, "end view (y–z, looking towards the wall)", NULL, NULL);
+    view_axes(svg, &front, "end view (y–z, to the wall)", NULL, NULL);
     for (size_t i = 0; i < np; i++) {
         const aems_mesh_part *p = aems_svg_part_in_order(m, i);
         double plo[3], phi[3];
