@@ -11,10 +11,12 @@
 #include <string.h>
 
 #include <cmocka.h>
+#include <cjson/cJSON.h>
 
 #include "aems/pipeline.h"
 #include "aems/column.h"
 #include "aems/crush.h"
+#include "aems/crush_report.h"
 #include "aems/design.h"
 #include "aems/lms.h"
 #include "aems/filter.h"
@@ -534,6 +536,50 @@ static char *example_crush(const char *crush)
     return out;
 }
 
+/* One serialiser of a crush result (issue 11 item 4): every member object of the design
+ * check's JSON (design.json, summary.json) carries the same result keys as `aems crush
+ * --json`, with the member's own values, and a result without a length has null stroke and
+ * folds. */
+static void test_crush_result_one_serialiser(void **state)
+{
+    (void)state;
+    aems_lms_case c;
+    aems_lms_tuning t;
+    static aems_column_input ci;
+    static aems_column_result cr;
+    table5_case(&c, &t, &ci, &cr);
+    static aems_crush_design_check k;
+    const double v[2] = {10.0, 10.0};
+    aems_error err;
+    assert_int_equal(aems_crush_check_design(&ci, &cr, &c, &t, v, NULL, &k, &err), AEMS_OK);
+    cJSON *alone = cJSON_CreateObject();
+    assert_int_equal(aems_crush_result_add_json(alone, &k.members[0].crush, 1), 0);
+    cJSON *check = aems_crush_check_to_json(&k);
+    assert_non_null(check);
+    cJSON *m0 = cJSON_GetArrayItem(cJSON_GetObjectItem(check, "members"), 0);
+    assert_non_null(m0);
+    int n = 0;
+    for (cJSON *it = alone->child; it; it = it->next, n++) {
+        cJSON *same = cJSON_GetObjectItemCaseSensitive(m0, it->string);
+        if (!same)
+            fail_msg("design check member lacks key %s", it->string);
+        assert_true(cJSON_Compare(it, same, 1));
+    }
+    assert_int_equal(n, 20);
+    /* hand values of k1p (90 x 150 x 1.5 mm, σu 300 MPa, V 10 m/s): Pm 37.97 kN, ε̇ 27.5 1/s */
+    assert_abs(cJSON_GetObjectItem(m0, "pm_static_N")->valuedouble / 1e3, 37.97, 0.005);
+    assert_abs(cJSON_GetObjectItem(m0, "strain_rate_per_s")->valuedouble, 27.5, 1e-9);
+    assert_abs(cJSON_GetObjectItem(m0, "closing_speed_m_per_s")->valuedouble, 10.0, 0.0);
+    cJSON *nolen = cJSON_CreateObject();
+    assert_int_equal(aems_crush_result_add_json(nolen, &k.members[0].crush, 0), 0);
+    assert_true(cJSON_IsNull(cJSON_GetObjectItem(nolen, "usable_stroke_m")));
+    assert_true(cJSON_IsNull(cJSON_GetObjectItem(nolen, "folds")));
+    assert_int_equal(aems_crush_result_add_json(NULL, &k.members[0].crush, 1), -1);
+    cJSON_Delete(nolen);
+    cJSON_Delete(check);
+    cJSON_Delete(alone);
+}
+
 /* The Table 4/5 case's crush check with design d's <crush> settings. */
 static void table5_check(const aems_design *d, aems_crush_design_check *k)
 {
@@ -876,6 +922,7 @@ int main(void)
         cmocka_unit_test(test_design_crush_settings),
         cmocka_unit_test(test_design_crush_bad),
         cmocka_unit_test(test_crush_sweep_identical),
+        cmocka_unit_test(test_crush_result_one_serialiser),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,13 +14,21 @@ extern "C" {
 
 struct cJSON;
 
-/* {"tolerance", "members"[] (name, region, count, t_m, mode, c_over_t, extrapolated,
- * pm_static_N, pm_dynamic_N, fold_half_wavelength_m, strain_rate_per_s, flow_stress_Pa,
- * effective_crush_ratio, usable_stroke_m, pcr_N, pcr_over_pm), "regions"[] (region,
+/* {"tolerance", "members"[] (name, region, count, t_m, then the member's crush result as
+ * aems_crush_result_add_json writes it, then pcr_N, pcr_over_pm, bending{}), "regions"[] (region,
  * closing_speed_m_per_s, fp_N, fs_N, sum_pcr_N, sum_pm_static_N, sum_pm_dynamic_N,
  * fs_deviation, implied_s, lc_m, usable_stroke_m, e_J, e_tubes_J, force_ok, stroke_ok),
  * "warnings"[]}. NULL if out of memory. */
 struct cJSON *aems_crush_check_to_json(const aems_crush_design_check *c);
+
+/* The one serialiser of a crush result (issue 11 item 4): adds to o the keys mode,
+ * mode_forced, c_m, c_over_t, extrapolated, flow_stress_Pa, m0_N, pm_static_N, pm_dynamic_N,
+ * pm_symmetric_N, pm_mixed_N, pm_extensional_N, closing_speed_m_per_s, strain_rate_per_s,
+ * rate_factor, fold_half_wavelength_m, effective_crush_ratio, fold_stroke_m, usable_stroke_m
+ * and folds (the last two null when has_length is 0: no member length was given). Used by
+ * `aems crush --json` and by each member of aems_crush_check_to_json. 0, or -1 when out of
+ * memory. */
+int aems_crush_result_add_json(struct cJSON *o, const aems_crush_result *r, int has_length);
 
 /* The crush tuning's extra facts: {"iterations", "converged", "closing_speeds_m_per_s"[2],
  * "s"[2], "energy_residual_rel"[2], "t_m"{name: t}}. */

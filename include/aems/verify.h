@@ -130,6 +130,12 @@ typedef struct aems_verify_options {
     void *progress_user;
 } aems_verify_options;
 
+struct cJSON;
+
+/* The report as the JSON object of `aems verify --json` (src/verify/verify_json.c): dir, tolerance,
+ * members[], mass (when present), pass. NULL when out of memory. */
+struct cJSON *aems_verify_report_json(const char *dir, const aems_verify_report *r);
+
 /* Run every deck named by dir/ccx_verify.json and fill the report. Unusable input (a dir
  * that does not exist or is not a folder, no manifest, malformed manifest, a deck it names
  * missing) is AEMS_ENOTFOUND/AEMS_EPARSE;

@@ -115,9 +115,6 @@ const char *cli_error_text(const aems_error *err);
  * -1 if the tree is NULL or printing failed. */
 int cli_print_json(cJSON *root);
 
-/* cJSON number, or JSON null when v is NAN/inf (times that never happen). */
-cJSON *cli_json_number(double v);
-
 /* Load the design file at `path` (all its errors printed to stderr as FILE:LINE: error:
  * MESSAGE), or the built-in paper validation case when path is NULL, through
  * aems_pipeline_load. Returns 0, or -1 after printing (AEMS_EXIT_INPUT), or -2 when out of

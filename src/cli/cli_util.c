@@ -277,11 +277,6 @@ int cli_print_json(cJSON *root)
     return ok ? 0 : -1;
 }
 
-cJSON *cli_json_number(double v)
-{
-    return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
-}
-
 int cli_load_design(const char *path, aems_design *design)
 {
     static aems_design_diags diags;

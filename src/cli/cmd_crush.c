@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "aems/crush.h"
+#include "aems/crush_report.h"
 #include "aems/pipeline.h"
 #include "cli.h"
 
@@ -83,27 +84,10 @@ static cJSON *result_json(const aems_crush_member *m, const aems_crush_options *
     cJSON_AddNumberToObject(in, "rate_q", m->rate_q);
     cJSON_AddStringToObject(in, "mode", aems_crush_mode_name(opt->mode));
     cJSON_AddStringToObject(in, "flow", aems_flow_stress_name(opt->flow));
-    cJSON_AddStringToObject(o, "mode", aems_crush_mode_name(r->mode));
-    cJSON_AddBoolToObject(o, "mode_forced", r->mode_forced);
-    cJSON_AddNumberToObject(o, "c_m", r->c_m);
-    cJSON_AddNumberToObject(o, "c_over_t", r->c_over_t);
-    cJSON_AddBoolToObject(o, "extrapolated", r->extrapolated);
-    cJSON_AddNumberToObject(o, "flow_stress_Pa", r->flow_stress_Pa);
-    cJSON_AddNumberToObject(o, "m0_N", r->m0_N);
-    cJSON_AddNumberToObject(o, "pm_static_N", r->pm_static_N);
-    cJSON_AddNumberToObject(o, "pm_dynamic_N", r->pm_dynamic_N);
-    cJSON_AddNumberToObject(o, "pm_symmetric_N", r->pm_symmetric_N);
-    cJSON_AddNumberToObject(o, "pm_mixed_N", r->pm_mixed_N);
-    cJSON_AddNumberToObject(o, "pm_extensional_N", r->pm_extensional_N);
-    cJSON_AddNumberToObject(o, "closing_speed_m_per_s", r->closing_speed_m_per_s);
-    cJSON_AddNumberToObject(o, "strain_rate_per_s", r->strain_rate_per_s);
-    cJSON_AddNumberToObject(o, "rate_factor", r->rate_factor);
-    cJSON_AddNumberToObject(o, "fold_half_wavelength_m", r->fold_half_wavelength_m);
-    cJSON_AddNumberToObject(o, "effective_crush_ratio", r->effective_crush_ratio);
-    cJSON_AddNumberToObject(o, "fold_stroke_m", r->fold_stroke_m);
-    cJSON_AddItemToObject(o, "usable_stroke_m",
-                          m->l_m > 0 ? cJSON_CreateNumber(r->usable_stroke_m) : cJSON_CreateNull());
-    cJSON_AddItemToObject(o, "folds", m->l_m > 0 ? cJSON_CreateNumber(r->folds) : cJSON_CreateNull());
+    if (aems_crush_result_add_json(o, r, m->l_m > 0) != 0) {
+        cJSON_Delete(o);
+        return NULL;
+    }
     return o;
 }
 

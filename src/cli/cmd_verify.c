@@ -96,47 +96,6 @@ static void print_table(const char *dir, const aems_verify_report *r)
                                         "says)" : "FAIL");
 }
 
-static cJSON *report_json(const char *dir, const aems_verify_report *r)
-{
-    cJSON *root = cJSON_CreateObject();
-    cJSON_AddStringToObject(root, "dir", dir);
-    cJSON_AddNumberToObject(root, "tolerance", r->tol);
-    cJSON *arr = cJSON_AddArrayToObject(root, "members");
-    for (size_t i = 0; i < r->n_members; i++) {
-        const aems_verify_member *m = &r->members[i];
-        cJSON *o = cJSON_CreateObject();
-        cJSON_AddStringToObject(o, "name", m->name);
-        cJSON_AddNumberToObject(o, "count", m->count);
-        cJSON_AddItemToObject(o, "k_fe_N_per_m", cli_json_number(m->k_fe_N_per_m));
-        cJSON_AddItemToObject(o, "k_design_N_per_m", cli_json_number(m->k_design_N_per_m));
-        cJSON_AddItemToObject(o, "k_dev", cli_json_number(m->k_dev));
-        cJSON_AddItemToObject(o, "m_fe_kg", cli_json_number(m->m_fe_kg));
-        cJSON_AddItemToObject(o, "m_design_kg", cli_json_number(m->m_design_kg));
-        cJSON_AddItemToObject(o, "m_dev", cli_json_number(m->m_dev));
-        cJSON_AddItemToObject(o, "v_fe_m3", cli_json_number(m->v_fe_m3));
-        cJSON_AddBoolToObject(o, "pass", m->pass);
-        if (m->note[0])
-            cJSON_AddStringToObject(o, "note", m->note);
-        cJSON_AddItemToArray(arr, o);
-    }
-    if (r->mass.present) {
-        const aems_verify_mass *b = &r->mass;
-        cJSON *o = cJSON_AddObjectToObject(root, "mass");
-        cJSON_AddItemToObject(o, "shells_fe_kg", cli_json_number(b->shells_fe_kg));
-        cJSON_AddItemToObject(o, "shells_design_kg", cli_json_number(b->shells_design_kg));
-        cJSON_AddItemToObject(o, "lumped_fe_kg", cli_json_number(b->lumped_fe_kg));
-        cJSON_AddItemToObject(o, "lumped_design_kg", cli_json_number(b->lumped_design_kg));
-        cJSON_AddItemToObject(o, "total_fe_kg", cli_json_number(b->total_fe_kg));
-        cJSON_AddItemToObject(o, "total_design_kg", cli_json_number(b->total_design_kg));
-        cJSON_AddItemToObject(o, "dev", cli_json_number(b->dev));
-        cJSON_AddBoolToObject(o, "pass", b->pass);
-        if (b->note[0])
-            cJSON_AddStringToObject(o, "note", b->note);
-    }
-    cJSON_AddBoolToObject(root, "pass", r->pass);
-    return root;
-}
-
 /* One line per ccx job on stderr: "[2/5] ccx ccx_axial_k1ppp ... 1.2 s". */
 static void progress(const char *job, size_t i, size_t n, double seconds, int accepted,
                      void *user)
@@ -190,7 +149,7 @@ int aems_cli_verify(int argc, char **argv)
     }
     int exit_code = r.pass ? AEMS_EXIT_OK : AEMS_EXIT_VERDICT;
     if (json) {
-        if (cli_print_json(report_json(dir, &r)) != 0)
+        if (cli_print_json(aems_verify_report_json(dir, &r)) != 0)
             exit_code = AEMS_EXIT_INTERNAL;
     } else {
         print_table(dir, &r);

@@ -6,10 +6,33 @@
 #include <cjson/cJSON.h>
 
 #include "aems/crush_report.h"
+#include "json_util.h"
 
-static void num(cJSON *o, const char *key, double v)
+int aems_crush_result_add_json(cJSON *o, const aems_crush_result *r, int has_length)
 {
-    cJSON_AddItemToObject(o, key, isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull());
+    if (!o || !r)
+        return -1;
+    cJSON_AddStringToObject(o, "mode", aems_crush_mode_name(r->mode));
+    cJSON_AddBoolToObject(o, "mode_forced", r->mode_forced);
+    json_add_num(o, "c_m", r->c_m);
+    json_add_num(o, "c_over_t", r->c_over_t);
+    cJSON_AddBoolToObject(o, "extrapolated", r->extrapolated);
+    json_add_num(o, "flow_stress_Pa", r->flow_stress_Pa);
+    json_add_num(o, "m0_N", r->m0_N);
+    json_add_num(o, "pm_static_N", r->pm_static_N);
+    json_add_num(o, "pm_dynamic_N", r->pm_dynamic_N);
+    json_add_num(o, "pm_symmetric_N", r->pm_symmetric_N);
+    json_add_num(o, "pm_mixed_N", r->pm_mixed_N);
+    json_add_num(o, "pm_extensional_N", r->pm_extensional_N);
+    json_add_num(o, "closing_speed_m_per_s", r->closing_speed_m_per_s);
+    json_add_num(o, "strain_rate_per_s", r->strain_rate_per_s);
+    json_add_num(o, "rate_factor", r->rate_factor);
+    json_add_num(o, "fold_half_wavelength_m", r->fold_half_wavelength_m);
+    json_add_num(o, "effective_crush_ratio", r->effective_crush_ratio);
+    json_add_num(o, "fold_stroke_m", r->fold_stroke_m);
+    json_add_num(o, "usable_stroke_m", has_length ? r->usable_stroke_m : NAN);
+    json_add_num(o, "folds", has_length ? r->folds : NAN);
+    return cJSON_GetObjectItemCaseSensitive(o, "folds") ? 0 : -1;
 }
 
 cJSON *aems_crush_check_to_json(const aems_crush_design_check *c)
@@ -17,7 +40,7 @@ cJSON *aems_crush_check_to_json(const aems_crush_design_check *c)
     cJSON *root = cJSON_CreateObject();
     if (!root)
         return NULL;
-    num(root, "tolerance", c->tolerance);
+    json_add_num(root, "tolerance", c->tolerance);
     cJSON *ms = cJSON_AddArrayToObject(root, "members");
     for (size_t i = 0; ms && i < c->n_members; i++) {
         const aems_crush_member_check *m = &c->members[i];
@@ -27,28 +50,19 @@ cJSON *aems_crush_check_to_json(const aems_crush_design_check *c)
         cJSON_AddStringToObject(o, "name", m->name);
         cJSON_AddNumberToObject(o, "region", m->region);
         cJSON_AddNumberToObject(o, "count", (double)m->count);
-        num(o, "t_m", m->t_m);
-        cJSON_AddStringToObject(o, "mode", aems_crush_mode_name(m->crush.mode));
-        num(o, "c_over_t", m->crush.c_over_t);
-        cJSON_AddBoolToObject(o, "extrapolated", m->crush.extrapolated);
-        num(o, "pm_static_N", m->crush.pm_static_N);
-        num(o, "pm_dynamic_N", m->crush.pm_dynamic_N);
-        num(o, "fold_half_wavelength_m", m->crush.fold_half_wavelength_m);
-        num(o, "strain_rate_per_s", m->crush.strain_rate_per_s);
-        num(o, "flow_stress_Pa", m->crush.flow_stress_Pa);
-        num(o, "effective_crush_ratio", m->crush.effective_crush_ratio);
-        num(o, "usable_stroke_m", m->crush.usable_stroke_m);
-        num(o, "pcr_N", m->pcr_N);
-        num(o, "pcr_over_pm", m->pcr_over_pm);
+        json_add_num(o, "t_m", m->t_m);
+        aems_crush_result_add_json(o, &m->crush, 1);
+        json_add_num(o, "pcr_N", m->pcr_N);
+        json_add_num(o, "pcr_over_pm", m->pcr_over_pm);
         cJSON *b = cJSON_AddObjectToObject(o, "bending");
         if (b) {
-            num(b, "plate_buckling_Pa", m->bending.plate_buckling_Pa);
-            num(b, "fold_stress_Pa", m->bending.fold_stress_Pa);
-            num(b, "p_fold_N", m->bending.p_fold_N);
-            num(b, "slenderness", m->bending.slenderness);
-            num(b, "p_global_N", m->bending.p_global_N);
-            num(b, "ratio", m->bending.ratio);
-            num(b, "critical_length_m", m->bending.critical_length_m);
+            json_add_num(b, "plate_buckling_Pa", m->bending.plate_buckling_Pa);
+            json_add_num(b, "fold_stress_Pa", m->bending.fold_stress_Pa);
+            json_add_num(b, "p_fold_N", m->bending.p_fold_N);
+            json_add_num(b, "slenderness", m->bending.slenderness);
+            json_add_num(b, "p_global_N", m->bending.p_global_N);
+            json_add_num(b, "ratio", m->bending.ratio);
+            json_add_num(b, "critical_length_m", m->bending.critical_length_m);
             cJSON_AddBoolToObject(b, "bending_likely", m->bending.bending_likely);
         }
     }
@@ -59,18 +73,18 @@ cJSON *aems_crush_check_to_json(const aems_crush_design_check *c)
         if (!o || !cJSON_AddItemToArray(rs, o))
             break;
         cJSON_AddNumberToObject(o, "region", j + 1);
-        num(o, "closing_speed_m_per_s", g->closing_speed_m_per_s);
-        num(o, "fp_N", g->fp_N);
-        num(o, "fs_N", g->fs_N);
-        num(o, "sum_pcr_N", g->sum_pcr_N);
-        num(o, "sum_pm_static_N", g->sum_pm_static_N);
-        num(o, "sum_pm_dynamic_N", g->sum_pm_dynamic_N);
-        num(o, "fs_deviation", g->fs_deviation);
-        num(o, "implied_s", g->implied_s);
-        num(o, "lc_m", g->lc_m);
-        num(o, "usable_stroke_m", g->usable_stroke_m);
-        num(o, "e_J", g->e_J);
-        num(o, "e_tubes_J", g->e_tubes_J);
+        json_add_num(o, "closing_speed_m_per_s", g->closing_speed_m_per_s);
+        json_add_num(o, "fp_N", g->fp_N);
+        json_add_num(o, "fs_N", g->fs_N);
+        json_add_num(o, "sum_pcr_N", g->sum_pcr_N);
+        json_add_num(o, "sum_pm_static_N", g->sum_pm_static_N);
+        json_add_num(o, "sum_pm_dynamic_N", g->sum_pm_dynamic_N);
+        json_add_num(o, "fs_deviation", g->fs_deviation);
+        json_add_num(o, "implied_s", g->implied_s);
+        json_add_num(o, "lc_m", g->lc_m);
+        json_add_num(o, "usable_stroke_m", g->usable_stroke_m);
+        json_add_num(o, "e_J", g->e_J);
+        json_add_num(o, "e_tubes_J", g->e_tubes_J);
         cJSON_AddBoolToObject(o, "force_ok", g->force_ok);
         cJSON_AddBoolToObject(o, "stroke_ok", g->stroke_ok);
     }
@@ -98,7 +112,7 @@ cJSON *aems_crush_tuned_to_json(const aems_crush_tuned *t)
                           cJSON_CreateDoubleArray(t->energy_residual_rel, 2));
     cJSON *tm = cJSON_AddObjectToObject(o, "t_m");
     for (size_t i = 0; tm && i < t->columns.n_members; i++)
-        num(tm, t->columns.members[i].name, t->t_m[i]);
+        json_add_num(tm, t->columns.members[i].name, t->t_m[i]);
     return o;
 }
 
