@@ -29,4 +29,14 @@ grep -A1 -x '\*RATE DEPENDENT, TYPE=POWER LAW' "$i" | grep -qx '6844., 3.91' || 
 grep -qx '    0.0404       5.0         0         0       0.0' "$tmp/b/aems_crash.k" || fail "default C, P"
 grep -qx '      0.18       0.3       0.3       0.0       0.0       0.0       0.0       0.0' "$tmp/b/aems_crash.k" ||
   fail "default ES card"
+# summary.json echoes what the decks carry (fe_model.material, SI: Pa, 1/s)
+python3 - "$tmp/a/summary.json" "$tmp/b/summary.json" <<'PYEOF' || fail "summary.json fe_model"
+import json, sys
+a = json.load(open(sys.argv[1]))["fe_model"]["material"]
+b = json.load(open(sys.argv[2]))["fe_model"]["material"]
+assert a["flow_curve"] == [[0, 180e6], [0.02, 215e6], [0.1, 260e6], [0.3, 300e6], [1.0, 330e6]], a
+assert (a["rate_d_per_s"], a["rate_q"]) == (6844, 3.91), a
+assert b["flow_curve"] == [[0, 180e6], [0.2, 300e6], [1, 300e6]], b
+assert (b["rate_d_per_s"], b["rate_q"]) == (40.4, 5), b
+PYEOF
 echo "t_fe_material: ok"

@@ -26,6 +26,8 @@ grep -q '<motion>free</motion>' "$tmp/free.xml" || fail "example has no wall-gap
   fail "free: not two _INERTIA rigid bodies"
 grep -q '_SPC' "$tmp/free/aems_crash.k" && fail "free: an SPC option"
 grep -q '^ENGINE_REF, 2, 6$' "$tmp/free/aems_crash.inp" && fail "free: Abaqus *BOUNDARY"
+python3 -c 'import json,sys; f=[json.load(open(p))["fe_model"] for p in sys.argv[1:]]; assert (f[0]["motion"], f[1]["motion"], f[0]["trigger"], f[0]["element_size_m"]) == ("axial", "free", "none", 0.03), f' \
+  "$tmp/axial/summary.json" "$tmp/free/summary.json" || fail "summary.json fe_model.motion"
 sed 's|<motion>free</motion>|<motion>sideways</motion>|' "$tmp/free.xml" >"$tmp/bad.xml"
 line=$(grep -n '<motion>' "$tmp/bad.xml" | cut -d: -f1)
 "$AEMS" run "$tmp/bad.xml" -o "$tmp/bad" $opts >"$tmp/b.txt" 2>&1

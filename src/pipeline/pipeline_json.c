@@ -135,6 +135,30 @@ cJSON *aems_pipeline_inputs_json(const aems_design *d)
     return in;
 }
 
+/* summary.json "fe_model": what the decks were written with, defaults resolved (issue 16's
+ * design-file fields echoed for issue 14 item 6): the element size (the design's, or H/5 of
+ * the shortest fold when it gives none), the rigid bodies' motion, the trigger, and the
+ * material's flow curve and Cowper–Symonds constants as the decks carry them. */
+static cJSON *fe_model_json(const aems_fe_input *in)
+{
+    cJSON *o = cJSON_CreateObject();
+    if (!o)
+        return NULL;
+    add_num(o, "element_size_m", in->element_size_m);
+    cJSON_AddStringToObject(o, "motion", in->motion == AEMS_FE_MOTION_FREE ? "free" : "axial");
+    cJSON_AddStringToObject(o, "trigger", in->trigger ? "dents" : "none");
+    const aems_fe_material *m = &in->material;
+    cJSON *mat = cJSON_AddObjectToObject(o, "material");
+    cJSON *fc = cJSON_AddArrayToObject(mat, "flow_curve"); /* [plastic strain, stress Pa] */
+    for (size_t k = 0; fc && k < m->n_curve && k < AEMS_FE_MAX_CURVE; k++) {
+        const double pt[2] = {m->curve_eps[k], m->curve_sig_Pa[k]};
+        cJSON_AddItemToArray(fc, cJSON_CreateDoubleArray(pt, 2));
+    }
+    add_num(mat, "rate_d_per_s", m->rate_d_per_s);
+    add_num(mat, "rate_q", m->rate_q);
+    return o;
+}
+
 /* design.json: the column design input and result, eq. 24 matching. */
 cJSON *aems_pipeline_design_json(const aems_pipeline_result *r)
 {
@@ -261,6 +285,7 @@ cJSON *aems_pipeline_summary_json(const aems_pipeline_result *r, const aems_pipe
         add_num(mb, "total_kg", m->total_kg);
         cJSON_AddNumberToObject(mb, "nodes", (double)r->mesh_nodes);
         cJSON_AddNumberToObject(mb, "elements", (double)r->mesh_elements);
+        cJSON_AddItemToObject(o, "fe_model", fe_model_json(&r->fe_in));
     }
     cJSON *fl = cJSON_AddArrayToObject(o, "files");
     for (size_t i = 0; f && i < f->n; i++)
