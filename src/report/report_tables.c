@@ -124,9 +124,26 @@ static void inputs(const aems_pipeline_result *r, rpt_table *t)
     qty(t, "matching tolerance", "%.6g", 100.0 * d->columns.matching_tolerance, "%");
     gauge_row(t, &d->columns.gauge);
     row(t, 0, "layout", d->export_.layout, "—");
-    qty(t, "element size", "%.6g", d->export_.element_size_m * 1e3, "mm");
+    /* the decks' own values (defaults resolved: the element size from the folds when the
+     * design gives none, mild steel's rate constants) once the FE input was built */
+    const aems_fe_input *fe = &r->fe_in;
+    int have_fe = fe->element_size_m > 0;
+    qty(t, "element size", "%.6g", (have_fe ? fe->element_size_m : d->export_.element_size_m) * 1e3,
+        "mm");
     qty(t, "wall gap", "%.6g", d->export_.wall_gap_m * 1e3, "mm");
     row(t, 0, "deck units", aems_units_name(d->export_.units), "—");
+    row(t, 0, "rigid-body motion (decks)", d->export_.motion ? "free" : "axial", "—");
+    row(t, 0, "crush trigger (decks)", d->export_.trigger ? "dents" : "none", "—");
+    if (have_fe) {
+        char b[64];
+        snprintf(b, sizeof b, "%zu points, %.6g to %.6g", fe->material.n_curve,
+                 fe->material.n_curve ? fe->material.curve_sig_Pa[0] / 1e6 : NAN,
+                 fe->material.n_curve ? fe->material.curve_sig_Pa[fe->material.n_curve - 1] / 1e6
+                                      : NAN);
+        row(t, 0, "flow curve (decks)", b, "MPa");
+        qty(t, "Cowper–Symonds D (decks)", "%.6g", fe->material.rate_d_per_s, "1/s");
+        qty(t, "Cowper–Symonds q (decks)", "%.6g", fe->material.rate_q, "—");
+    }
 }
 
 static void sweep(const aems_pipeline_result *r, rpt_table *t)
