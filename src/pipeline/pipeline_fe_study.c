@@ -162,6 +162,29 @@ static int check_result(const aems_pipeline_result *r, const char *out_dir, aems
     return make_dir(out_dir, err);
 }
 
+/* Mesh one study model and write its LS-DYNA deck into OUT/FOLDER (made here): the one step
+ * that the member decks and every mesh-study size share. Counts the mesh into *nodes and
+ * *elements. */
+static int write_study_deck(const aems_fe_input *in, const aems_layout *l, const char *out_dir,
+                            const char *folder, const aems_export_options *o, long *nodes,
+                            long *elements, aems_error *err)
+{
+    aems_mesh *m = NULL;
+    aems_fe_mass_balance mb;
+    int rc = aems_pipeline_mesh(in, l, &m, &mb, err);
+    if (rc)
+        return rc;
+    *nodes = aems_mesh_node_count(m);
+    *elements = aems_mesh_element_count(m);
+    char path[4200];
+    snprintf(path, sizeof path, "%s/%s", out_dir, folder);
+    rc = make_dir(path, err);
+    if (!rc)
+        rc = aems_pipeline_decks(m, path, AEMS_FORMAT_LSDYNA, o, err);
+    aems_mesh_free(m);
+    return rc;
+}
+
 int aems_pipeline_member_decks(const aems_pipeline_result *r, const char *out_dir,
                                double element_size_m, const aems_export_options *o,
                                aems_member_decks *decks, aems_error *err)
@@ -182,13 +205,6 @@ int aems_pipeline_member_decks(const aems_pipeline_result *r, const char *out_di
             return rc;
         aems_layout l;
         member_layout(md->name, &l);
-        aems_mesh *m = NULL;
-        aems_fe_mass_balance mb;
-        if ((rc = aems_pipeline_mesh(&in, &l, &m, &mb, err)))
-            return rc;
-        md->nodes = aems_mesh_node_count(m);
-        md->elements = aems_mesh_element_count(m);
-        snprintf(path, sizeof path, "%s/%s", out_dir, md->folder);
         /* the provenance line says what the deck is: the design, the member, mass and V */
         aems_export_options mo = o ? *o : (aems_export_options){0};
         char src[400];
@@ -198,11 +214,8 @@ int aems_pipeline_member_decks(const aems_pipeline_result *r, const char *out_di
                  dl > 30 ? ds + dl - 30 : ds, md->name, md->mass_kg, md->closing_speed_m_per_s);
         mo.design_source = src;
         mo.has_verdict = 0;
-        rc = make_dir(path, err);
-        if (!rc)
-            rc = aems_pipeline_decks(m, path, AEMS_FORMAT_LSDYNA, &mo, err);
-        aems_mesh_free(m);
-        if (rc)
+        if ((rc = write_study_deck(&in, &l, out_dir, md->folder, &mo, &md->nodes, &md->elements,
+                                   err)))
             return rc;
         decks->n++;
     }
@@ -243,25 +256,13 @@ int aems_pipeline_mesh_study(const aems_pipeline_result *r, const char *out_dir,
     aems_layout l;
     if ((rc = aems_layout_load(r->design.export_.layout, &l, err)))
         return rc;
-    char path[4200];
     for (int k = 0; k < AEMS_MESH_STUDY_SIZES; k++) {
         aems_mesh_study_size *s = &study->size[k];
         snprintf(s->folder, sizeof s->folder, "size-%d", k + 1);
         s->element_size_m = study->h_min_m / 5 * (double)(1 << k);
         aems_fe_input in = r->fe_in;
         in.element_size_m = s->element_size_m;
-        aems_mesh *m = NULL;
-        aems_fe_mass_balance mb;
-        if ((rc = aems_pipeline_mesh(&in, &l, &m, &mb, err)))
-            return rc;
-        s->nodes = aems_mesh_node_count(m);
-        s->elements = aems_mesh_element_count(m);
-        snprintf(path, sizeof path, "%s/%s", out_dir, s->folder);
-        rc = make_dir(path, err);
-        if (!rc)
-            rc = aems_pipeline_decks(m, path, AEMS_FORMAT_LSDYNA, o, err);
-        aems_mesh_free(m);
-        if (rc)
+        if ((rc = write_study_deck(&in, &l, out_dir, s->folder, o, &s->nodes, &s->elements, err)))
             return rc;
     }
     if ((rc = aems_pipeline_member_decks(r, out_dir, study->size[0].element_size_m, o,
