@@ -309,18 +309,24 @@ static void table5_case(aems_lms_case *c, aems_lms_tuning *t, aems_column_input 
     assert_int_equal(aems_column_design(ci, cr, NULL), AEMS_OK);
 }
 
-static void test_design_check_table5(void **state)
+/* The crush check of the Table 4/5 case at V = 10 m/s in both regions, default options. */
+static void table5_default_check(aems_crush_design_check *k)
 {
-    (void)state;
     aems_lms_case c;
     aems_lms_tuning t;
     static aems_column_input ci;
     static aems_column_result cr;
     table5_case(&c, &t, &ci, &cr);
-    static aems_crush_design_check k;
     const double v[2] = {10.0, 10.0};
     aems_error err;
-    assert_int_equal(aems_crush_check_design(&ci, &cr, &c, &t, v, NULL, &k, &err), AEMS_OK);
+    assert_int_equal(aems_crush_check_design(&ci, &cr, &c, &t, v, NULL, k, &err), AEMS_OK);
+}
+
+static void test_design_check_table5(void **state)
+{
+    (void)state;
+    static aems_crush_design_check k;
+    table5_default_check(&k);
     assert_int_equal(k.n_members, 4);
     assert_abs(k.members[0].crush.pm_static_N / 1e3, 37.97, 0.005);
     assert_abs(k.members[1].crush.pm_static_N / 1e3, 26.18, 0.005);
@@ -543,15 +549,8 @@ static char *example_crush(const char *crush)
 static void test_crush_result_one_serialiser(void **state)
 {
     (void)state;
-    aems_lms_case c;
-    aems_lms_tuning t;
-    static aems_column_input ci;
-    static aems_column_result cr;
-    table5_case(&c, &t, &ci, &cr);
     static aems_crush_design_check k;
-    const double v[2] = {10.0, 10.0};
-    aems_error err;
-    assert_int_equal(aems_crush_check_design(&ci, &cr, &c, &t, v, NULL, &k, &err), AEMS_OK);
+    table5_default_check(&k);
     cJSON *alone = cJSON_CreateObject();
     assert_int_equal(aems_crush_result_add_json(alone, &k.members[0].crush, 1), 0);
     cJSON *check = aems_crush_check_to_json(&k);
