@@ -151,6 +151,8 @@ typedef struct lms_taylor {
     double e[LMS_TAYLOR_TERMS][4]; /* its series: y(t0 + s h) = sum_k e[k] s^k */
     int n;               /* terms */
     int masked[LMS_NG];  /* roots returned at t: on their far side there */
+    int combo[LMS_NG];   /* the segment's roots: which crush/velocity combination their w is
+                          * (lms_taylor.c TL_COMBO), -1 for another (a lock's reaction) */
     long steps, terms, root_evals, seg_steps;
     const char *what;    /* what failed, for the message */
 } lms_taylor;

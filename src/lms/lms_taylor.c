@@ -35,6 +35,36 @@ static double segment_omega(const lms_model *m)
     return sqrt(kn) + cn;
 }
 
+/* The crush, crush rate and velocity combinations of y the model's root functions are made
+ * of (all but a lock's reaction): their curvature bounds are computed once a step. */
+#define TL_COMBOS 5
+static const double TL_COMBO[TL_COMBOS][4] = {
+    {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
+
+/* w . y for w = TL_COMBO[c] with its products by 0 and 1 left out (c < 0: the general
+ * sum). Such a product only adds a signed zero, which changes no comparison the scan makes
+ * and no value it computes, so the scan decides and locates as with the general sum. */
+static inline double combo_dot(int c, const double *w, const double *y)
+{
+    switch (c) {
+    case 0: return y[0] - y[1];
+    case 1: return y[1];
+    case 2: return y[2] - y[3];
+    case 3: return y[3];
+    case 4: return y[2];
+    default: return w[0] * y[0] + w[1] * y[1] + w[2] * y[2] + w[3] * y[3];
+    }
+}
+
+/* Which combination of TL_COMBO root r's w is, or -1. */
+static int root_combo(const lms_root *r)
+{
+    for (int k = 0; k < TL_COMBOS; k++)
+        if (!memcmp(r->w, TL_COMBO[k], sizeof r->w))
+            return k;
+    return -1;
+}
+
 static int tl_restart(void *ctx, double t, const double *y)
 {
     lms_taylor *tl = ctx;
@@ -42,6 +72,8 @@ static int tl_restart(void *ctx, double t, const double *y)
     memcpy(tl->y, y, sizeof tl->y);
     tl->omega = segment_omega(tl->m);
     memset(tl->masked, 0, sizeof tl->masked);
+    for (int i = 0; i < tl->m->n_live; i++)
+        tl->combo[i] = root_combo(&tl->m->roots[i]);
     tl->seg_steps = 0;
     tl->n = 0;
     return 0;
@@ -86,9 +118,12 @@ static void series_state(const lms_taylor *tl, double s, double *y)
     lms_series_eval(tl->e, tl->n, s, y);
 }
 
-/* a root function along the step: F(s) = dir G(s) = sum_k p_k s^k (F < 0: near side) */
+/* a root function along the step: F(s) = dir G(s) = sum_k p_k s^k (F < 0: near side), with
+ * the coefficients of F' (k p_k) and of the curvature bound (k (k - 1) |p_k|) computed once
+ * when it is built: the scan evaluates them at every halving (the same products as computing
+ * them there, so the same values, at a fraction of the work) */
 typedef struct root_poly {
-    double p[TL_TERMS];
+    double p[TL_TERMS], dp[TL_TERMS], cb[TL_TERMS];
     int n;
 } root_poly;
 
@@ -99,6 +134,8 @@ static void root_poly_build(root_poly *q, const lms_taylor *tl, const lms_root *
         const double *e = tl->e[k];
         q->p[k] = r->dir * (r->w[0] * e[0] + r->w[1] * e[1] + r->w[2] * e[2] + r->w[3] * e[3] +
                             (k == 0 ? r->w0 : 0.0));
+        q->dp[k] = (double)k * q->p[k];
+        q->cb[k] = (double)k * (double)(k - 1) * fabs(q->p[k]);
     }
 }
 
@@ -110,12 +147,15 @@ static double poly_at(const root_poly *q, double s)
     return v;
 }
 
-/* F'(s) */
-static double poly_slope(const root_poly *q, double s)
+/* F(s) and F'(s) in one loop (each by its own Horner sum) */
+static double poly_at_slope(const root_poly *q, double s, double *slope)
 {
-    double v = 0.0;
-    for (int k = q->n - 1; k >= 1; k--)
-        v = v * s + (double)k * q->p[k];
+    double v = q->p[q->n - 1], d = 0.0;
+    for (int k = q->n - 1; k >= 1; k--) {
+        d = d * s + q->dp[k];
+        v = v * s + q->p[k - 1];
+    }
+    *slope = d;
     return v;
 }
 
@@ -161,7 +201,7 @@ static double curvature_bound(const root_poly *q, double s)
 {
     double v = 0.0;
     for (int k = q->n - 1; k >= 2; k--)
-        v = v * s + (double)k * (double)(k - 1) * fabs(q->p[k]);
+        v = v * s + q->cb[k];
     return v;
 }
 
@@ -188,18 +228,12 @@ static double scan_interval(const root_poly *q, double sa, double fa, double da,
     } else if (dmax(dmin(fa, fa + da * L - c), dmin(fb, fb - db * L - c)) >= 0.0) {
         return 2.0;
     }
-    double sm = 0.5 * (sa + sb), fm = poly_at(q, sm), dm = poly_slope(q, sm);
+    double sm = 0.5 * (sa + sb), dm, fm = poly_at_slope(q, sm, &dm);
     double root = scan_interval(q, sa, fa, da, sm, fm, dm, tol_s, depth + 1);
     if (root <= 1.0)
         return root;
     return scan_interval(q, sm, fm, dm, sb, fb, db, tol_s, depth + 1);
 }
-
-/* The crush, crush rate and velocity combinations of y the model's root functions are made
- * of (all but a lock's reaction): their curvature bounds are computed once a step. */
-#define TL_COMBOS 5
-static const double TL_COMBO[TL_COMBOS][4] = {
-    {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
 
 /* step_curvature of combination c of TL_COMBO, with its dot product written out: 1 e0 − 1 e1
  * + 0 e2 + 0 e3 is e0 − e1 for finite terms (a zero product only adds a signed zero, which
@@ -241,15 +275,14 @@ static double step_curvature(const lms_taylor *tl, const double *w)
  * polynomial is built only for the first interval it cannot rule out. A root returned at the
  * start of the step (masked) counts as on the far side there: it must come back to the near
  * side before it crosses again. */
-static double first_crossing(const lms_taylor *tl, const lms_root *r, const double (*ys)[4],
-                             const double (*yd)[4], double m2, double tol_s, int masked)
+static double first_crossing(const lms_taylor *tl, const lms_root *r, int combo,
+                             const double (*ys)[4], const double (*yd)[4], double m2,
+                             double tol_s, int masked)
 {
     double f[TL_NPT], d[TL_NPT];
     for (int j = 0; j < TL_NPT; j++) {
-        f[j] = r->dir * (r->w[0] * ys[j][0] + r->w[1] * ys[j][1] + r->w[2] * ys[j][2] +
-                         r->w[3] * ys[j][3] + r->w0);
-        d[j] = r->dir * tl->h * (r->w[0] * yd[j][0] + r->w[1] * yd[j][1] + r->w[2] * yd[j][2] +
-                                 r->w[3] * yd[j][3]);
+        f[j] = r->dir * (combo_dot(combo, r->w, ys[j]) + r->w0);
+        d[j] = r->dir * tl->h * combo_dot(combo, r->w, yd[j]);
     }
     if (masked && f[0] < 0.0)
         f[0] = 0.0;
@@ -326,16 +359,16 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
         if (r->dir == 0)
             continue;
         tl->root_evals++;
-        double m2 = -1.0;
-        for (int k = 0; k < TL_COMBOS && m2 < 0.0; k++)
-            if (!memcmp(r->w, TL_COMBO[k], sizeof r->w)) {
-                if (combo_m2[k] < 0.0)
-                    combo_m2[k] = combo_curvature(tl, k);
-                m2 = combo_m2[k];
-            }
-        if (m2 < 0.0)
+        const int k = tl->combo[i];
+        double m2;
+        if (k >= 0) {
+            if (combo_m2[k] < 0.0)
+                combo_m2[k] = combo_curvature(tl, k);
+            m2 = combo_m2[k];
+        } else {
             m2 = step_curvature(tl, r->w);
-        s_at[i] = first_crossing(tl, r, (const double (*)[4])ys, (const double (*)[4])yd, m2,
+        }
+        s_at[i] = first_crossing(tl, r, k, (const double (*)[4])ys, (const double (*)[4])yd, m2,
                                  tol_s, tl->masked[i]);
         if (s_at[i] < s_min)
             s_min = s_at[i];
