@@ -41,20 +41,24 @@ static double segment_omega(const lms_model *m)
 static const double TL_COMBO[TL_COMBOS][4] = {
     {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
 
-/* w . y for w = TL_COMBO[c] with its products by 0 and 1 left out (c < 0: the general
- * sum). Such a product only adds a signed zero, which changes no comparison the scan makes
- * and no value it computes, so the scan decides and locates as with the general sum. */
-static inline double combo_dot(int c, const double *w, const double *y)
+/* g[j] = w . ys[j] and gd[j] = w . yd[j] at the scan points, for w = TL_COMBO[c] with its
+ * products by 0 and 1 left out (c < 0: the general sum). Such a product only adds a signed
+ * zero, which changes no comparison the scan makes and no value it computes, so the scan
+ * decides and locates as with the general sum. */
+#define TL_DOTS(EXPR)                              for (int j = 0; j < TL_SCAN + 1; j++) {            const double *y = ys[j];                       g[j] = (EXPR);                                 y = yd[j];                                     gd[j] = (EXPR);                            }
+static void combo_dots(int c, const double *w, const double (*ys)[4], const double (*yd)[4],
+                       double *g, double *gd)
 {
     switch (c) {
-    case 0: return y[0] - y[1];
-    case 1: return y[1];
-    case 2: return y[2] - y[3];
-    case 3: return y[3];
-    case 4: return y[2];
-    default: return w[0] * y[0] + w[1] * y[1] + w[2] * y[2] + w[3] * y[3];
+    case 0: TL_DOTS(y[0] - y[1]) break;
+    case 1: TL_DOTS(y[1]) break;
+    case 2: TL_DOTS(y[2] - y[3]) break;
+    case 3: TL_DOTS(y[3]) break;
+    case 4: TL_DOTS(y[2]) break;
+    default: TL_DOTS(w[0] * y[0] + w[1] * y[1] + w[2] * y[2] + w[3] * y[3]) break;
     }
 }
+#undef TL_DOTS
 
 /* Which combination of TL_COMBO root r's w is, or -1. */
 static int root_combo(const lms_root *r)
@@ -235,28 +239,28 @@ static double scan_interval(const root_poly *q, double sa, double fa, double da,
     return scan_interval(q, sm, fm, dm, sb, fb, db, tol_s, depth + 1);
 }
 
-/* step_curvature of combination c of TL_COMBO, with its dot product written out: 1 e0 − 1 e1
- * + 0 e2 + 0 e3 is e0 − e1 for finite terms (a zero product only adds a signed zero, which
- * fabs drops), so the same bound as the general sum, bit for bit, at a third of the work
- * (this bound is ~10 % of a sweep point). */
-#define TL_CURVATURE_SUM(expr)                                   \
-    for (int k = 2; k < tl->n; k++) {                            \
-        const double *e = tl->e[k];                              \
-        v += (double)k * (double)(k - 1) * fabs(expr);           \
-    }
-static double combo_curvature(const lms_taylor *tl, int c)
+/* step_curvature of the five combinations of TL_COMBO in one pass over the terms, each dot
+ * product written out: 1 e0 − 1 e1 + 0 e2 + 0 e3 is e0 − e1 for finite terms (a zero
+ * product only adds a signed zero, which fabs drops), and k (k − 1) is the same product as in
+ * step_curvature, so each bound is the general sum's, bit for bit, at a fraction of the work
+ * (these bounds were ~10 % of a sweep point). */
+static void combo_curvatures(const lms_taylor *tl, double v[TL_COMBOS])
 {
-    double v = 0.0;
-    switch (c) {
-    case 0: TL_CURVATURE_SUM(e[0] - e[1]) break;
-    case 1: TL_CURVATURE_SUM(e[1]) break;
-    case 2: TL_CURVATURE_SUM(e[2] - e[3]) break;
-    case 3: TL_CURVATURE_SUM(e[3]) break;
-    default: TL_CURVATURE_SUM(e[2]) break;
+    double v0 = 0.0, v1 = 0.0, v2 = 0.0, v3 = 0.0, v4 = 0.0;
+    for (int k = 2; k < tl->n; k++) {
+        const double *e = tl->e[k], kk = (double)k * (double)(k - 1);
+        v0 += kk * fabs(e[0] - e[1]);
+        v1 += kk * fabs(e[1]);
+        v2 += kk * fabs(e[2] - e[3]);
+        v3 += kk * fabs(e[3]);
+        v4 += kk * fabs(e[2]);
     }
-    return v;
+    v[0] = v0;
+    v[1] = v1;
+    v[2] = v2;
+    v[3] = v3;
+    v[4] = v4;
 }
-#undef TL_CURVATURE_SUM
 
 /* sum over k >= 2 of k (k - 1) |w . e_k|: a bound of |F''| on the whole step */
 static double step_curvature(const lms_taylor *tl, const double *w)
@@ -279,10 +283,11 @@ static double first_crossing(const lms_taylor *tl, const lms_root *r, int combo,
                              const double (*ys)[4], const double (*yd)[4], double m2,
                              double tol_s, int masked)
 {
-    double f[TL_NPT], d[TL_NPT];
+    double f[TL_NPT], d[TL_NPT], g[TL_NPT], gd[TL_NPT];
+    combo_dots(combo, r->w, ys, yd, g, gd);
     for (int j = 0; j < TL_NPT; j++) {
-        f[j] = r->dir * (combo_dot(combo, r->w, ys[j]) + r->w0);
-        d[j] = r->dir * tl->h * combo_dot(combo, r->w, yd[j]);
+        f[j] = r->dir * (g[j] + r->w0);
+        d[j] = r->dir * tl->h * gd[j];
     }
     if (masked && f[0] < 0.0)
         f[0] = 0.0;
@@ -349,9 +354,9 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
                        m->A[r][3] * ys[j][3] + m->c[r];
     }
     const double tol_s = 4.0 * DBL_EPSILON * (fabs(t) + h) / h;
-    /* the combinations' bounds, each computed when a live root first needs it (-1: not yet;
-     * the same sums as computing all five up front) */
-    double combo_m2[TL_COMBOS] = {-1.0, -1.0, -1.0, -1.0, -1.0};
+    /* the combinations' bounds, computed together when a live root first needs one */
+    double combo_m2[TL_COMBOS];
+    int have_combo_m2 = 0;
     double s_at[LMS_NG], s_min = 2.0;
     for (int i = 0; i < m->n_live; i++) {
         const lms_root *r = &m->roots[i];
@@ -362,8 +367,10 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
         const int k = tl->combo[i];
         double m2;
         if (k >= 0) {
-            if (combo_m2[k] < 0.0)
-                combo_m2[k] = combo_curvature(tl, k);
+            if (!have_combo_m2) {
+                combo_curvatures(tl, combo_m2);
+                have_combo_m2 = 1;
+            }
             m2 = combo_m2[k];
         } else {
             m2 = step_curvature(tl, r->w);
