@@ -60,12 +60,34 @@ static void combo_dots(int c, const double *w, const double (*ys)[4], const doub
 }
 #undef TL_DOTS
 
+/* g[k] = w . e[k] for the n terms of a series, written out as in combo_dots */
+#define TL_TERM_DOTS(EXPR)                     \
+    for (int k = 0; k < n; k++) {              \
+        const double *y = e[k];                \
+        g[k] = (EXPR);                         \
+    }
+static void combo_terms(int c, const double *w, const double (*e)[4], int n, double *g)
+{
+    switch (c) {
+    case 0: TL_TERM_DOTS(y[0] - y[1]) break;
+    case 1: TL_TERM_DOTS(y[1]) break;
+    case 2: TL_TERM_DOTS(y[2] - y[3]) break;
+    case 3: TL_TERM_DOTS(y[3]) break;
+    case 4: TL_TERM_DOTS(y[2]) break;
+    default: TL_TERM_DOTS(w[0] * y[0] + w[1] * y[1] + w[2] * y[2] + w[3] * y[3]) break;
+    }
+}
+#undef TL_TERM_DOTS
+
 /* Which combination of TL_COMBO root r's w is, or -1. */
 static int root_combo(const lms_root *r)
 {
-    for (int k = 0; k < TL_COMBOS; k++)
-        if (!memcmp(r->w, TL_COMBO[k], sizeof r->w))
+    const double *w = r->w;
+    for (int k = 0; k < TL_COMBOS; k++) {
+        const double *c = TL_COMBO[k];
+        if (w[0] == c[0] && w[1] == c[1] && w[2] == c[2] && w[3] == c[3])
             return k;
+    }
     return -1;
 }
 
@@ -131,13 +153,13 @@ typedef struct root_poly {
     int n;
 } root_poly;
 
-static void root_poly_build(root_poly *q, const lms_taylor *tl, const lms_root *r)
+static void root_poly_build(root_poly *q, const lms_taylor *tl, const lms_root *r, int combo)
 {
+    double g[TL_TERMS];
+    combo_terms(combo, r->w, tl->e, tl->n, g);
     q->n = tl->n;
     for (int k = 0; k < tl->n; k++) {
-        const double *e = tl->e[k];
-        q->p[k] = r->dir * (r->w[0] * e[0] + r->w[1] * e[1] + r->w[2] * e[2] + r->w[3] * e[3] +
-                            (k == 0 ? r->w0 : 0.0));
+        q->p[k] = r->dir * (g[k] + (k == 0 ? r->w0 : 0.0));
         q->dp[k] = (double)k * q->p[k];
         q->cb[k] = (double)k * (double)(k - 1) * fabs(q->p[k]);
     }
@@ -309,7 +331,7 @@ static double first_crossing(const lms_taylor *tl, const lms_root *r, int combo,
     if (j == TL_SCAN)
         return 2.0;
     root_poly q;
-    root_poly_build(&q, tl, r);
+    root_poly_build(&q, tl, r, combo);
     for (; j < TL_SCAN; j++) {
         double root = scan_interval(&q, (double)j / TL_SCAN, f[j], d[j], (double)(j + 1) / TL_SCAN,
                                     f[j + 1], d[j + 1], tol_s, 0);
