@@ -381,16 +381,45 @@ static int a1_series(run_ctx *rc, double t_hi, const double *y_hi, int inclusive
         d[3] = n3;
         scale *= h;
     }
+    /* the samples of the step: a run of indices from next_a1 (t_k grows with k) */
+    size_t first = rc->next_a1, end = first;
     for (;;) {
-        double tk = (double)rc->next_a1 * o->a1_dt_s;
-        if (rc->next_a1 >= res->cap_a1 || tk > t_hi || (!inclusive && tk >= t_hi))
+        double tk = (double)end * o->a1_dt_s;
+        if (end >= res->cap_a1 || tk > t_hi || (!inclusive && tk >= t_hi))
             break;
-        double sk = lms_fmin(tk, t_hi) - t_hi, a1 = cf[n - 1];
+        end++;
+    }
+    /* each sample by Horner's rule, four at a time: the four sums are independent, so they
+     * overlap in the pipeline instead of waiting on one another (each is the same sum as
+     * alone, so the same value) */
+    double *out = res->a1_m_per_s2;
+    size_t i = first;
+    for (; i + 4 <= end; i += 4) {
+        double s0 = lms_fmin((double)i * o->a1_dt_s, t_hi) - t_hi;
+        double s1 = lms_fmin((double)(i + 1) * o->a1_dt_s, t_hi) - t_hi;
+        double s2 = lms_fmin((double)(i + 2) * o->a1_dt_s, t_hi) - t_hi;
+        double s3 = lms_fmin((double)(i + 3) * o->a1_dt_s, t_hi) - t_hi;
+        double a0 = cf[n - 1], a1 = a0, a2 = a0, a3 = a0;
+        for (int k = n - 2; k >= 0; k--) {
+            a0 = a0 * s0 + cf[k];
+            a1 = a1 * s1 + cf[k];
+            a2 = a2 * s2 + cf[k];
+            a3 = a3 * s3 + cf[k];
+        }
+        out[i] = a0;
+        out[i + 1] = a1;
+        out[i + 2] = a2;
+        out[i + 3] = a3;
+    }
+    for (; i < end; i++) {
+        double sk = lms_fmin((double)i * o->a1_dt_s, t_hi) - t_hi, a1 = cf[n - 1];
         for (int k = n - 2; k >= 0; k--)
             a1 = a1 * sk + cf[k];
-        res->a1_m_per_s2[rc->next_a1++] = a1;
-        res->n_a1 = rc->next_a1;
+        out[i] = a1;
     }
+    rc->next_a1 = end;
+    if (end > first)
+        res->n_a1 = end;
     return 0;
 }
 
