@@ -144,6 +144,21 @@ static void series_state(const lms_taylor *tl, double s, double *y)
     lms_series_eval(tl->e, tl->n, s, y);
 }
 
+/* series_state at two points at once: the eight Horner sums are independent, so they overlap
+ * in the pipeline (each is the sum series_state makes, so the same value) */
+static void series_state2(const lms_taylor *tl, double sa, double *ya, double sb, double *yb)
+{
+    const double (*c)[4] = (const double (*)[4])tl->e;
+    const int n = tl->n;
+    for (int i = 0; i < 4; i++)
+        ya[i] = yb[i] = c[n - 1][i];
+    for (int k = n - 2; k >= 0; k--)
+        for (int i = 0; i < 4; i++) {
+            ya[i] = ya[i] * sa + c[k][i];
+            yb[i] = yb[i] * sb + c[k][i];
+        }
+}
+
 /* a root function along the step: F(s) = dir G(s) = sum_k p_k s^k (F < 0: near side), with
  * the coefficients of F' (k p_k) and of the curvature bound (k (k - 1) |p_k|) computed once
  * when it is built: the scan evaluates them at every halving (the same products as computing
@@ -170,18 +185,6 @@ static double poly_at(const root_poly *q, double s)
     double v = q->p[q->n - 1];
     for (int k = q->n - 2; k >= 0; k--)
         v = v * s + q->p[k];
-    return v;
-}
-
-/* F(s) and F'(s) in one loop (each by its own Horner sum) */
-static double poly_at_slope(const root_poly *q, double s, double *slope)
-{
-    double v = q->p[q->n - 1], d = 0.0;
-    for (int k = q->n - 1; k >= 1; k--) {
-        d = d * s + q->dp[k];
-        v = v * s + q->p[k - 1];
-    }
-    *slope = d;
     return v;
 }
 
@@ -222,13 +225,27 @@ static double locate(const root_poly *q, double a, double fa, double b, double f
 static inline double dmin(double a, double b) { return a < b ? a : b; }
 static inline double dmax(double a, double b) { return a > b ? a : b; }
 
-/* A bound of |F''| on [0, s]: sum k (k - 1) |p_k| s^(k-2). */
-static double curvature_bound(const root_poly *q, double s)
+/* A bound of |F''| on [0, sb] (sum k (k - 1) |p_k| sb^(k-2)), and F and F' at sm, each by
+ * Horner's rule, in one loop: the three sums are independent and overlap in the pipeline
+ * (the scan needs F at sm only when it halves, but computing it alongside costs less than
+ * waiting for it after). */
+static double curvature_and_mid(const root_poly *q, double sb, double sm, double *fm,
+                                double *dm)
 {
-    double v = 0.0;
-    for (int k = q->n - 1; k >= 2; k--)
-        v = v * s + q->cb[k];
-    return v;
+    double m2 = 0.0, v = q->p[q->n - 1], d = 0.0;
+    int k = q->n - 1;
+    for (; k >= 2; k--) {
+        m2 = m2 * sb + q->cb[k];
+        d = d * sm + q->dp[k];
+        v = v * sm + q->p[k - 1];
+    }
+    for (; k >= 1; k--) {
+        d = d * sm + q->dp[k];
+        v = v * sm + q->p[k - 1];
+    }
+    *fm = v;
+    *dm = d;
+    return m2;
 }
 
 /* The first near-to-far crossing of F in [sa, sb] (F, F' known at both ends), or 2. On an
@@ -242,7 +259,8 @@ static double curvature_bound(const root_poly *q, double s)
 static double scan_interval(const root_poly *q, double sa, double fa, double da, double sb,
                             double fb, double db, double tol_s, int depth)
 {
-    double L = sb - sa, m2 = curvature_bound(q, sb), c = 0.5 * m2 * L * L;
+    double sm = 0.5 * (sa + sb), dm, fm, m2 = curvature_and_mid(q, sb, sm, &fm, &dm);
+    double L = sb - sa, c = 0.5 * m2 * L * L;
     int crosses = fa < 0.0 && fb >= 0.0;
     if (dmin(da, db) + m2 * L < 0.0)
         return 2.0;
@@ -254,7 +272,6 @@ static double scan_interval(const root_poly *q, double sa, double fa, double da,
     } else if (dmax(dmin(fa, fa + da * L - c), dmin(fb, fb - db * L - c)) >= 0.0) {
         return 2.0;
     }
-    double sm = 0.5 * (sa + sb), dm, fm = poly_at_slope(q, sm, &dm);
     double root = scan_interval(q, sa, fa, da, sm, fm, dm, tol_s, depth + 1);
     if (root <= 1.0)
         return root;
@@ -366,8 +383,12 @@ static int tl_advance(void *ctx, double *t_out, double *y, int *rootsfound)
     /* the states and their rates at the scan points */
     double ys[TL_NPT][4], yd[TL_NPT][4];
     memcpy(ys[0], tl->y, sizeof ys[0]);
+#if TL_SCAN == 2
+    series_state2(tl, 0.5, ys[1], 1.0, ys[2]);
+#else
     for (int j = 1; j < TL_NPT; j++)
         series_state(tl, (double)j / TL_SCAN, ys[j]);
+#endif
     for (int j = 0; j < TL_NPT; j++) {
         yd[j][0] = ys[j][2];
         yd[j][1] = ys[j][3];
