@@ -41,26 +41,10 @@ static double segment_omega(const lms_model *m)
 static const double TL_COMBO[TL_COMBOS][4] = {
     {1, -1, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, -1}, {0, 0, 0, 1}, {0, 0, 1, 0}};
 
-/* g[j] = w . ys[j] and gd[j] = w . yd[j] at the scan points, for w = TL_COMBO[c] with its
- * products by 0 and 1 left out (c < 0: the general sum). Such a product only adds a signed
- * zero, which changes no comparison the scan makes and no value it computes, so the scan
- * decides and locates as with the general sum. */
-#define TL_DOTS(EXPR)                              for (int j = 0; j < TL_SCAN + 1; j++) {            const double *y = ys[j];                       g[j] = (EXPR);                                 y = yd[j];                                     gd[j] = (EXPR);                            }
-static void combo_dots(int c, const double *w, const double (*ys)[4], const double (*yd)[4],
-                       double *g, double *gd)
-{
-    switch (c) {
-    case 0: TL_DOTS(y[0] - y[1]) break;
-    case 1: TL_DOTS(y[1]) break;
-    case 2: TL_DOTS(y[2] - y[3]) break;
-    case 3: TL_DOTS(y[3]) break;
-    case 4: TL_DOTS(y[2]) break;
-    default: TL_DOTS(w[0] * y[0] + w[1] * y[1] + w[2] * y[2] + w[3] * y[3]) break;
-    }
-}
-#undef TL_DOTS
-
-/* g[k] = w . e[k] for the n terms of a series, written out as in combo_dots */
+/* g[k] = w . e[k] for the n vectors e[k] (a series' terms, the states at the scan points),
+ * for w = TL_COMBO[c] with its products by 0 and 1 left out (c < 0: the general sum). Such a
+ * product only adds a signed zero, which changes no comparison the scan makes and no value
+ * it computes, so the scan decides and locates as with the general sum. */
 #define TL_TERM_DOTS(EXPR)                     \
     for (int k = 0; k < n; k++) {              \
         const double *y = e[k];                \
@@ -323,7 +307,8 @@ static double first_crossing(const lms_taylor *tl, const lms_root *r, int combo,
                              double tol_s, int masked)
 {
     double f[TL_NPT], d[TL_NPT], g[TL_NPT], gd[TL_NPT];
-    combo_dots(combo, r->w, ys, yd, g, gd);
+    combo_terms(combo, r->w, ys, TL_NPT, g);
+    combo_terms(combo, r->w, yd, TL_NPT, gd);
     for (int j = 0; j < TL_NPT; j++) {
         f[j] = r->dir * (g[j] + r->w0);
         d[j] = r->dir * tl->h * gd[j];
