@@ -126,6 +126,32 @@ int aems_column_inverse(const aems_member_input *m, aems_section_model model,
                         const aems_material *mat, double pcr_N, double *t_m, int *iterations,
                         aems_error *err);
 
+/* One member's column law with its argument checks done and its t-independent terms (l/ε1,
+ * the thin model's ε and the 1 − a Sy/E of eq. 18) computed once, for callers that evaluate
+ * the same member at many loads or walls (the crush tuning's root solve, issue 13 item 5).
+ * aems_column_forward and aems_column_inverse are these calls, so the results are the same
+ * bit for bit. The member and the material must outlive the law. */
+typedef struct aems_column_law {
+    const aems_member_input *m;
+    const aems_material *mat;
+    aems_section_model model;
+    double t_lim_m;           /* min(b, h)/2 */
+    double slenderness_limit; /* l/ε1 (eq. 22) */
+    double thin_d;            /* 1 − a Sy/E of eq. 18 at the thin model's ε (independent of
+                                 t: A* and I both ∝ t); ≤ 0: eq. 18 has no A* */
+} aems_column_law;
+
+/* Check the member and material as aems_column_forward/inverse do (same errors) and fill
+ * the law. */
+int aems_column_law_init(aems_column_law *law, const aems_member_input *m,
+                         aems_section_model model, const aems_material *mat, aems_error *err);
+
+/* aems_column_forward and aems_column_inverse of the law's member. */
+int aems_column_law_forward(const aems_column_law *law, double t_m, aems_column_props *props,
+                            aems_error *err);
+int aems_column_law_inverse(const aems_column_law *law, double pcr_N, double *t_m,
+                            int *iterations, aems_error *err);
+
 /* The largest P̄cr a member's section can carry for any t in (0, min(b,h)/2) (N; ≤ 0 if the
  * member is so slender that it carries nothing). *t_at_max_m (nullable) gets that t. */
 double aems_column_max_load(const aems_member_input *m, aems_section_model model,

@@ -56,9 +56,10 @@ static double pcr_of(const aems_member_input *m, const aems_material *mat, doubl
     return area / m->eta * (mat->sy_Pa - x * x / (m->c_end * mat->e_Pa));
 }
 
-/* The forward law without argument checks (t may reach min(b,h)/2). */
-static void forward_raw(const aems_member_input *m, aems_section_model model,
-                        const aems_material *mat, double t, aems_column_props *p)
+/* The forward law without argument checks (t may reach min(b,h)/2), with l/ε1 given. */
+static void forward_at(const aems_member_input *m, aems_section_model model,
+                       const aems_material *mat, double slenderness_limit, double t,
+                       aems_column_props *p)
 {
     double area, inertia;
     aems_section_properties(model, m->axis, m->b_m, m->h_m, t, &area, &inertia);
@@ -67,9 +68,16 @@ static void forward_raw(const aems_member_input *m, aems_section_model model,
     p->inertia_m4 = inertia;
     p->radius_m = sqrt(inertia / area);
     p->slenderness = m->l_m / p->radius_m;
-    p->slenderness_limit = aems_slenderness_limit(mat, m->c_end);
+    p->slenderness_limit = slenderness_limit;
     p->intermediate = p->slenderness <= p->slenderness_limit;
     p->pcr_N = pcr_of(m, mat, area, p->radius_m);
+}
+
+/* forward_at with the member's own l/ε1. */
+static void forward_raw(const aems_member_input *m, aems_section_model model,
+                        const aems_material *mat, double t, aems_column_props *p)
+{
+    forward_at(m, model, mat, aems_slenderness_limit(mat, m->c_end), t, p);
 }
 
 static int pos_finite(double v)
@@ -122,10 +130,16 @@ int aems_column_forward(const aems_member_input *m, aems_section_model model,
                         const aems_material *mat, double t_m, aems_column_props *props,
                         aems_error *err)
 {
-    int rc = check_member_law(m, model, mat, err);
-    if (rc != AEMS_OK)
-        return rc;
-    double t_lim = 0.5 * fmin(m->b_m, m->h_m);
+    aems_column_law law;
+    int rc = aems_column_law_init(&law, m, model, mat, err);
+    return rc != AEMS_OK ? rc : aems_column_law_forward(&law, t_m, props, err);
+}
+
+int aems_column_law_forward(const aems_column_law *law, double t_m, aems_column_props *props,
+                            aems_error *err)
+{
+    const aems_member_input *m = law->m;
+    double t_lim = law->t_lim_m;
     if (!pos_finite(t_m))
         return aems_error_set(err, AEMS_EINVAL, "member %s: t = %g m: must be a finite number > 0",
                               mname(m), t_m);
@@ -134,7 +148,7 @@ int aems_column_forward(const aems_member_input *m, aems_section_model model,
                               "member %s: t = %g mm is not below min(b, h)/2 = %g mm (the tube "
                               "would be solid): use a thinner wall",
                               mname(m), t_m * 1e3, t_lim * 1e3);
-    forward_raw(m, model, mat, t_m, props);
+    forward_at(m, law->model, law->mat, law->slenderness_limit, t_m, props);
     if (!(props->pcr_N > 0.0))
         return slender_error(m, props, err);
     return AEMS_OK;
@@ -147,12 +161,12 @@ double aems_column_max_load(const aems_member_input *m, aems_section_model model
                             const aems_material *mat, double *t_at_max_m)
 {
     const int n = 256;
-    double t_lim = 0.5 * fmin(m->b_m, m->h_m);
+    double t_lim = 0.5 * fmin(m->b_m, m->h_m), lim = aems_slenderness_limit(mat, m->c_end);
     aems_column_props p;
     double best_t = t_lim, best = -INFINITY;
     for (int i = 1; i <= n; i++) {
         double t = t_lim * i / n;
-        forward_raw(m, model, mat, t, &p);
+        forward_at(m, model, mat, lim, t, &p);
         if (p.pcr_N > best) {
             best = p.pcr_N;
             best_t = t;
@@ -163,14 +177,14 @@ double aems_column_max_load(const aems_member_input *m, aems_section_model model
     for (int k = 0; k < 80 && hi - lo > 1e-15 * t_lim; k++) {
         double t1 = hi - g * (hi - lo), t2 = lo + g * (hi - lo);
         aems_column_props p1, p2;
-        forward_raw(m, model, mat, t1, &p1);
-        forward_raw(m, model, mat, t2, &p2);
+        forward_at(m, model, mat, lim, t1, &p1);
+        forward_at(m, model, mat, lim, t2, &p2);
         if (p1.pcr_N < p2.pcr_N)
             lo = t1;
         else
             hi = t2;
     }
-    forward_raw(m, model, mat, 0.5 * (lo + hi), &p);
+    forward_at(m, model, mat, lim, 0.5 * (lo + hi), &p);
     if (p.pcr_N > best) {
         best = p.pcr_N;
         best_t = 0.5 * (lo + hi);
@@ -210,17 +224,29 @@ static int cannot_carry(const aems_member_input *m, aems_section_model model,
                           t_max * 1e3);
 }
 
-/* Eq. 18: A* for the target load at radius of gyration ε; returns 0 if 1 − a Sy/E ≤ 0. */
-static int area_for_load(const aems_member_input *m, const aems_material *mat, double pcr_N,
-                         double radius, double *area)
+/* 1 − a Sy/E of eq. 18 at radius of gyration ε. */
+static double eq18_d(const aems_member_input *m, const aems_material *mat, double radius)
 {
     double lr = m->l_m / radius;
     double a = lr * lr / m->c_end / (4.0 * M_PI * M_PI); /* a = ζ/(4π²), ζ = (l/ε)²/C */
-    double d = 1.0 - a * mat->sy_Pa / mat->e_Pa;
+    return 1.0 - a * mat->sy_Pa / mat->e_Pa;
+}
+
+/* Eq. 18: A* for the target load with d = 1 − a Sy/E; returns 0 if d ≤ 0. */
+static int area_for_load_d(const aems_member_input *m, const aems_material *mat, double pcr_N,
+                           double d, double *area)
+{
     if (!(d > 0.0))
         return 0;
     *area = m->eta * pcr_N / (mat->sy_Pa * d);
     return 1;
+}
+
+/* Eq. 18 at radius of gyration ε. */
+static int area_for_load(const aems_member_input *m, const aems_material *mat, double pcr_N,
+                         double radius, double *area)
+{
+    return area_for_load_d(m, mat, pcr_N, eq18_d(m, mat, radius), area);
 }
 
 /* One step of the exact-section fixed point: t_out = smaller root of eq. 19 with A* from
@@ -243,26 +269,49 @@ static const char *exact_step(const aems_member_input *m, const aems_material *m
     return NULL;
 }
 
-int aems_column_inverse(const aems_member_input *m, aems_section_model model,
-                        const aems_material *mat, double pcr_N, double *t_m, int *iterations,
-                        aems_error *err)
+int aems_column_law_init(aems_column_law *law, const aems_member_input *m,
+                         aems_section_model model, const aems_material *mat, aems_error *err)
 {
     int rc = check_member_law(m, model, mat, err);
     if (rc != AEMS_OK)
         return rc;
+    double area, inertia;
+    law->m = m;
+    law->mat = mat;
+    law->model = model;
+    law->t_lim_m = 0.5 * fmin(m->b_m, m->h_m);
+    law->slenderness_limit = aems_slenderness_limit(mat, m->c_end);
+    aems_section_properties(AEMS_SECTION_THIN, m->axis, m->b_m, m->h_m, 1.0, &area, &inertia);
+    law->thin_d = eq18_d(m, mat, sqrt(inertia / area)); /* ε of the thin model */
+    return AEMS_OK;
+}
+
+int aems_column_inverse(const aems_member_input *m, aems_section_model model,
+                        const aems_material *mat, double pcr_N, double *t_m, int *iterations,
+                        aems_error *err)
+{
+    aems_column_law law;
+    int rc = aems_column_law_init(&law, m, model, mat, err);
+    return rc != AEMS_OK ? rc : aems_column_law_inverse(&law, pcr_N, t_m, iterations, err);
+}
+
+int aems_column_law_inverse(const aems_column_law *law, double pcr_N, double *t_m,
+                            int *iterations, aems_error *err)
+{
+    const aems_member_input *m = law->m;
+    const aems_material *mat = law->mat;
+    aems_section_model model = law->model;
     if (!pos_finite(pcr_N))
         return aems_error_set(err, AEMS_EINVAL,
                               "member %s: target P̄cr = %g N: must be a finite load > 0",
                               mname(m), pcr_N);
     if (iterations)
         *iterations = 0;
-    double b = m->b_m, h = m->h_m, t_lim = 0.5 * fmin(b, h);
-    double area, inertia;
+    double b = m->b_m, h = m->h_m, t_lim = law->t_lim_m;
+    double area;
 
     /* Thin model: ε is independent of t (A* and I both ∝ t), so eq. 18 is explicit. */
-    aems_section_properties(AEMS_SECTION_THIN, m->axis, b, h, 1.0, &area, &inertia);
-    double radius = sqrt(inertia / area);
-    if (!area_for_load(m, mat, pcr_N, radius, &area)) {
+    if (!area_for_load_d(m, mat, pcr_N, law->thin_d, &area)) {
         if (model == AEMS_SECTION_THIN)
             return cannot_carry(m, model, mat, pcr_N, "1 − a Sy/E ≤ 0 in eq. 18", err);
         area = 0.0; /* exact: ε(t) differs, start from a thin wall instead */

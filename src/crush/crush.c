@@ -6,6 +6,7 @@
 
 #include "aems/crush.h"
 #include "ceilings.h"
+#include "crush_law.h"
 #include "names.h"
 
 static const char *const mode_names[] = {"auto", "symmetric", "mixed", "extensional"};
@@ -118,10 +119,11 @@ static int non_negative(double v)
     return isfinite(v) && v >= 0;
 }
 
+static const aems_crush_options defaults = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
+
 int aems_crush_check(const aems_crush_member *m, const aems_crush_options *opt,
                      double v_m_per_s, aems_error *err)
 {
-    static const aems_crush_options defaults = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
     if (!opt)
         opt = &defaults;
     if (!aems_crush_mode_name(opt->mode))
@@ -181,10 +183,23 @@ static double flow_stress_Pa(const aems_crush_member *m, aems_flow_stress flow)
     }
 }
 
+/* Quasi-static Pm of a mode (never AUTO). */
+static double pm_static_N(aems_crush_mode mode, double s0_Pa, double t_m, double c_m)
+{
+    return mode == AEMS_CRUSH_SYMMETRIC ? aems_crush_pm_symmetric_N(s0_Pa, t_m, c_m)
+           : mode == AEMS_CRUSH_MIXED   ? aems_crush_pm_mixed_N(s0_Pa, t_m, c_m)
+                                        : aems_crush_pm_extensional_N(s0_Pa, t_m, c_m);
+}
+
+/* Mode used at C/t: the forced one, or the mode rule's. */
+static aems_crush_mode mode_used(const aems_crush_options *opt, double c_over_t)
+{
+    return opt->mode != AEMS_CRUSH_AUTO ? opt->mode : aems_crush_mode_auto(c_over_t);
+}
+
 int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt,
                        double v_m_per_s, aems_crush_result *out, aems_error *err)
 {
-    static const aems_crush_options defaults = {AEMS_CRUSH_AUTO, AEMS_FLOW_ULTIMATE};
     if (!opt)
         opt = &defaults;
     memset(out, 0, sizeof *out);
@@ -198,15 +213,13 @@ int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt
     out->extrapolated =
         out->c_over_t < AEMS_CRUSH_CT_TESTED_MIN || out->c_over_t > AEMS_CRUSH_CT_TESTED_MAX;
     out->mode_forced = opt->mode != AEMS_CRUSH_AUTO;
-    out->mode = out->mode_forced ? opt->mode : aems_crush_mode_auto(out->c_over_t);
+    out->mode = mode_used(opt, out->c_over_t);
     out->flow_stress_Pa = s0;
     out->m0_N = aems_crush_m0_N(s0, t);
     out->pm_symmetric_N = aems_crush_pm_symmetric_N(s0, t, c);
     out->pm_mixed_N = aems_crush_pm_mixed_N(s0, t, c);
     out->pm_extensional_N = aems_crush_pm_extensional_N(s0, t, c);
-    out->pm_static_N = out->mode == AEMS_CRUSH_SYMMETRIC ? out->pm_symmetric_N
-                       : out->mode == AEMS_CRUSH_MIXED   ? out->pm_mixed_N
-                                                         : out->pm_extensional_N;
+    out->pm_static_N = pm_static_N(out->mode, s0, t, c);
     out->closing_speed_m_per_s = v_m_per_s;
     out->strain_rate_per_s = aems_crush_strain_rate_per_s(out->mode, v_m_per_s, c);
     out->rate_factor = aems_crush_rate_factor(out->strain_rate_per_s, m->rate_d_per_s, m->rate_q);
@@ -217,6 +230,44 @@ int aems_crush_compute(const aems_crush_member *m, const aems_crush_options *opt
     out->usable_stroke_m = out->effective_crush_ratio * m->l_m;
     out->folds = m->l_m / (2.0 * out->fold_half_wavelength_m);
     return AEMS_OK;
+}
+
+void crush_law_init(crush_law *law, const aems_crush_member *m, const aems_crush_options *opt,
+                    double v_m_per_s)
+{
+    memset(law, 0, sizeof *law);
+    law->m = *m;
+    law->opt = opt ? *opt : defaults;
+    law->v_m_per_s = v_m_per_s;
+    law->half_m = 0.5 * fmin(m->b_m, m->h_m);
+    /* a wall the t checks pass (when b and h pass theirs, which come first) */
+    law->m.t_m = 0.5 * law->half_m;
+    law->checked = aems_crush_check(&law->m, &law->opt, v_m_per_s, NULL) == AEMS_OK;
+    law->c_m = aems_crush_mean_side_m(m->b_m, m->h_m);
+    law->s0_Pa = flow_stress_Pa(m, law->opt.flow);
+    for (int k = 0; k < 4; k++)
+        law->rate_factor[k] = NAN;
+}
+
+int crush_law_pm_dynamic(crush_law *law, double t_m, double *pm_dynamic_N, aems_error *err)
+{
+    /* aems_crush_check's t checks: finite, > 0, at most the length ceiling, < min(b, h)/2 */
+    if (law->checked && t_m > 0.0 && t_m <= AEMS_CEILING_LENGTH_M && t_m < law->half_m) {
+        aems_crush_mode mode = mode_used(&law->opt, law->c_m / t_m);
+        double *f = &law->rate_factor[mode];
+        if (isnan(*f))
+            *f = aems_crush_rate_factor(
+                aems_crush_strain_rate_per_s(mode, law->v_m_per_s, law->c_m),
+                law->m.rate_d_per_s, law->m.rate_q);
+        *pm_dynamic_N = pm_static_N(mode, law->s0_Pa, t_m, law->c_m) * *f;
+        return AEMS_OK;
+    }
+    aems_crush_member cm = law->m;
+    aems_crush_result r;
+    cm.t_m = t_m;
+    int rc = aems_crush_compute(&cm, &law->opt, law->v_m_per_s, &r, err);
+    *pm_dynamic_N = r.pm_dynamic_N;
+    return rc;
 }
 
 /* ---- global bending or progressive folding (spec §3; the formulas in crush.h) ---- */

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "aems/crush.h"
+#include "crush_law.h"
 
 void aems_crush_design_options_default(aems_crush_design_options *o)
 {
@@ -46,18 +47,23 @@ static aems_crush_member crush_member(const aems_member_input *m, const aems_mat
     return cm;
 }
 
-static int member_crush(const aems_member_input *m, const aems_material *mat,
-                        const aems_crush_design_options *o, double t_m, double v,
-                        aems_crush_result *r, aems_error *err)
+/* The crush model's error rc, prefixed with the member's name. */
+static int member_crush_error(const aems_member_input *m, int rc, aems_error *err)
 {
-    aems_crush_member cm = crush_member(m, mat, o, t_m);
-    int rc = aems_crush_compute(&cm, &o->crush, v, r, err);
     if (rc != AEMS_OK && err) {
         char msg[AEMS_ERROR_MSG_MAX];
         snprintf(msg, sizeof msg, "%s", err->message);
         aems_error_set(err, rc, "member %s: crush model: %.900s", m->name, msg);
     }
     return rc;
+}
+
+static int member_crush(const aems_member_input *m, const aems_material *mat,
+                        const aems_crush_design_options *o, double t_m, double v,
+                        aems_crush_result *r, aems_error *err)
+{
+    aems_crush_member cm = crush_member(m, mat, o, t_m);
+    return member_crush_error(m, aems_crush_compute(&cm, &o->crush, v, r, err), err);
 }
 
 int aems_crush_check_design(const aems_column_input *ci, const aems_column_result *cr,
@@ -186,6 +192,10 @@ int aems_crush_check_verdict(const aems_crush_design_check *c, aems_crush_verdic
 
 /* ---- crush tuning ---- */
 
+/* A region of the root solve. Each member's column law and crush law at the region's
+ * closing speed are set up once (region_laws): the ~25 evaluations of a solve repeat only
+ * what depends on F̄p (issue 13 item 5), and give what aems_column_inverse,
+ * aems_column_forward and aems_crush_compute give, bit for bit. */
 typedef struct region_ctx {
     const aems_column_input *ci;
     const aems_crush_design_options *o;
@@ -193,41 +203,58 @@ typedef struct region_ctx {
     double share[AEMS_COLUMN_MAX_MEMBERS];
     double v;             /* closing speed */
     double lc, p, q;
+    int column_rc[AEMS_COLUMN_MAX_MEMBERS]; /* aems_column_law_init's: not OK, the plain calls */
+    aems_column_law column[AEMS_COLUMN_MAX_MEMBERS];
+    crush_law crush[AEMS_COLUMN_MAX_MEMBERS];
+    double t[AEMS_COLUMN_MAX_MEMBERS];      /* the walls of the last region_at */
 } region_ctx;
 
-/* Walls, Σ n P̄cr and Σ n Pm,dyn of a region at peak force fp. */
-static int region_at(const region_ctx *x, double fp, double *t_out, double *sum_pcr,
-                     double *sum_pm, aems_error *err)
+static void region_laws(region_ctx *x)
 {
-    *sum_pcr = *sum_pm = 0.0;
-    for (size_t i = 0; i < x->ci->n_members; i++) {
-        const aems_member_input *m = &x->ci->members[i];
+    const aems_column_input *ci = x->ci;
+    for (size_t i = 0; i < ci->n_members && i < AEMS_COLUMN_MAX_MEMBERS; i++) {
+        const aems_member_input *m = &ci->members[i];
         if (m->region != x->region)
             continue;
-        double t;
-        int rc = aems_column_inverse(m, x->ci->section, &x->ci->material,
-                                     x->share[i] * fp / (double)m->count, &t, NULL, err);
-        if (rc != AEMS_OK)
-            return rc;
+        x->column_rc[i] = aems_column_law_init(&x->column[i], m, ci->section, &ci->material,
+                                               NULL);
+        aems_crush_member cm = crush_member(m, &ci->material, x->o, 0.0);
+        crush_law_init(&x->crush[i], &cm, &x->o->crush, x->v);
+    }
+}
+
+/* Walls (x->t), Σ n P̄cr and Σ n Pm,dyn of a region at peak force fp. */
+static int region_at(region_ctx *x, double fp, double *sum_pcr, double *sum_pm,
+                     aems_error *err)
+{
+    const aems_column_input *ci = x->ci;
+    *sum_pcr = *sum_pm = 0.0;
+    for (size_t i = 0; i < ci->n_members; i++) {
+        const aems_member_input *m = &ci->members[i];
+        if (m->region != x->region)
+            continue;
+        double t, load = x->share[i] * fp / (double)m->count, pm;
         aems_column_props props;
-        if ((rc = aems_column_forward(m, x->ci->section, &x->ci->material, t, &props, err)))
+        int rc = x->column_rc[i]
+                     ? aems_column_inverse(m, ci->section, &ci->material, load, &t, NULL, err)
+                     : aems_column_law_inverse(&x->column[i], load, &t, NULL, err);
+        if (rc != AEMS_OK || (rc = aems_column_law_forward(&x->column[i], t, &props, err)))
             return rc;
-        aems_crush_result cr;
-        if ((rc = member_crush(m, &x->ci->material, x->o, t, x->v, &cr, err)))
-            return rc;
-        if (t_out)
-            t_out[i] = t;
+        if ((rc = crush_law_pm_dynamic(&x->crush[i], t, &pm, err)))
+            return member_crush_error(m, rc, err);
+        x->t[i] = t;
         *sum_pcr += (double)m->count * props.pcr_N;
-        *sum_pm += (double)m->count * cr.pm_dynamic_N;
+        *sum_pm += (double)m->count * pm;
     }
     return AEMS_OK;
 }
 
-static int region_energy(const region_ctx *x, double fp, double *e, aems_error *err)
+/* The envelope's energy at fp; *sp, *sm get Σ n P̄cr and Σ n Pm,dyn. */
+static int region_energy(region_ctx *x, double fp, double *e, double *sp, double *sm,
+                         aems_error *err)
 {
-    double sp, sm;
-    int rc = region_at(x, fp, NULL, &sp, &sm, err);
-    *e = envelope_energy_J(x->lc, x->p, x->q, sp, sm);
+    int rc = region_at(x, fp, sp, sm, err);
+    *e = envelope_energy_J(x->lc, x->p, x->q, *sp, *sm);
     return rc;
 }
 
@@ -300,15 +327,18 @@ static int region_limits(region_ctx *x, double *fp_max_out, aems_error *err)
     return AEMS_OK;
 }
 
-/* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max). */
-static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_error *err)
+/* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max); *sp, *sm and x->t are the region at
+ * the solution (its last evaluation). */
+static int solve_region(region_ctx *x, double e_target, double *fp_out, double *sp,
+                        double *sm, aems_error *err)
 {
     double fp_max = 0.0;
     int rc0 = region_limits(x, &fp_max, err);
     if (rc0 != AEMS_OK)
         return rc0;
+    region_laws(x);
     double hi = fp_max * (1.0 - 1e-9), lo = 0.0, e_hi;
-    int rc = region_energy(x, hi, &e_hi, err);
+    int rc = region_energy(x, hi, &e_hi, sp, sm, err);
     if (rc != AEMS_OK)
         return rc;
     if (e_hi < e_target)
@@ -326,7 +356,7 @@ static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_err
         fp = lo - g_lo * w / (g_hi - g_lo);
         if (!(fp > lo && fp < hi))
             fp = 0.5 * (lo + hi);
-        if ((rc = region_energy(x, fp, &e, err)))
+        if ((rc = region_energy(x, fp, &e, sp, sm, err)))
             return rc;
         double g = e - e_target;
         if (fabs(g) <= 1e-14 * e_target)
@@ -349,30 +379,48 @@ static int solve_region(region_ctx *x, double e_target, double *fp_out, aems_err
     return AEMS_OK;
 }
 
-int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
+/* E_1, E_2 of case c (eqs. 5–8: they do not depend on s_j, so one tuning serves every
+ * round of a point). */
+static int region_energies(const aems_lms_case *c, double e_J[2], aems_error *err)
+{
+    aems_lms_tuning base;
+    int rc = aems_lms_tune(c, &base, err);
+    e_J[0] = base.spring[0].e_J;
+    e_J[1] = base.spring[1].e_J;
+    return rc;
+}
+
+/* aems_crush_tune_springs with the regions' energies e_J given. */
+static int tune_springs_for(const aems_lms_case *c, const aems_column_input *ci,
                             const aems_crush_design_options *o, const double v_m_per_s[2],
-                            aems_crush_tuned *out, aems_error *err)
+                            const double e_J[2], aems_crush_tuned *out, aems_error *err)
 {
     aems_crush_design_options def;
     if (!o) {
         aems_crush_design_options_default(&def);
         o = &def;
     }
-    aems_lms_tuning base;
-    int rc = aems_lms_tune(c, &base, err); /* E_j does not depend on s_j */
-    if (rc != AEMS_OK)
-        return rc;
+    int rc;
     out->lms = *c;
     out->columns = *ci;
     for (size_t i = 0; i < ci->n_members; i++)
         out->columns.members[i].t_given_m = 0.0;
     for (int j = 0; j < 2; j++) {
-        region_ctx x = {.ci = &out->columns, .o = o, .region = j + 1, .v = v_m_per_s[j],
-                        .lc = c->spring[j].lc_m, .p = c->spring[j].p, .q = c->spring[j].q};
-        double fp = 0.0, sp, sm, e_j = base.spring[j].e_J;
-        if ((rc = solve_region(&x, e_j, &fp, err)) ||
-            (rc = region_at(&x, fp, out->t_m, &sp, &sm, err)))
+        region_ctx x; /* not zeroed (4 kB): only the region's members' entries are used */
+        x.ci = &out->columns;
+        x.o = o;
+        x.region = j + 1;
+        x.v = v_m_per_s[j];
+        x.lc = c->spring[j].lc_m;
+        x.p = c->spring[j].p;
+        x.q = c->spring[j].q;
+        memset(x.share, 0, sizeof x.share); /* cached whole by region_limits */
+        double fp = 0.0, sp, sm, e_j = e_J[j];
+        if ((rc = solve_region(&x, e_j, &fp, &sp, &sm, err)))
             return rc;
+        for (size_t i = 0; i < ci->n_members && i < AEMS_COLUMN_MAX_MEMBERS; i++)
+            if (ci->members[i].region == j + 1)
+                out->t_m[i] = x.t[i];
         if (!(sp > sm))
             return aems_error_set(err, AEMS_EDESIGN,
                                   "crush tuning: region %d: the tubes' mean force %.2f kN is not "
@@ -384,6 +432,15 @@ int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
             fabs(envelope_energy_J(x.lc, x.p, x.q, sp, sm) - e_j) / e_j;
     }
     return aems_lms_tune(&out->lms, &out->tuning, err);
+}
+
+int aems_crush_tune_springs(const aems_lms_case *c, const aems_column_input *ci,
+                            const aems_crush_design_options *o, const double v_m_per_s[2],
+                            aems_crush_tuned *out, aems_error *err)
+{
+    double e_J[2];
+    int rc = region_energies(c, e_J, err);
+    return rc != AEMS_OK ? rc : tune_springs_for(c, ci, o, v_m_per_s, e_J, out, err);
 }
 
 /* Closing speed of spring j when it starts to crush: the first sample at which it has left
@@ -449,9 +506,12 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
     part.stop_when_crushing = 1;
     int rc = AEMS_OK, ran_whole = 0;
     double dv1 = NAN, dv2 = NAN; /* the changes of the last two rounds */
+    double e_J[2];
     out->converged = 0;
+    if ((rc = region_energies(c, e_J, err)))
+        return rc;
     for (int it = 1; it <= max_rounds; it++) {
-        if ((rc = aems_crush_tune_springs(c, ci, o, v, out, err)))
+        if ((rc = tune_springs_for(c, ci, o, v, e_J, out, err)))
             return rc;
         out->iterations = it;
         ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS ||
@@ -479,7 +539,7 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
              * when the rounds left are even, the next one's when odd: stop there, as the
              * cap would. */
             if ((AEMS_CRUSH_TUNE_MAX_ITERATIONS - it) % 2) {
-                if ((rc = aems_crush_tune_springs(c, ci, o, vn, out, err)))
+                if ((rc = tune_springs_for(c, ci, o, vn, e_J, out, err)))
                     return rc;
                 out->v_next_m_per_s[0] = v[0]; /* the 2-cycle's other end */
                 out->v_next_m_per_s[1] = v[1];
