@@ -298,6 +298,102 @@ static void test_forward_errors(void **state)
     assert_contains(err.message, "e_Pa");
 }
 
+/* props a and b equal bit for bit (== on every field). */
+static void assert_props_same(const aems_column_props *a, const aems_column_props *b)
+{
+    const double x[] = {a->t_m, a->area_m2, a->inertia_m4, a->radius_m, a->slenderness,
+                        a->slenderness_limit, a->pcr_N};
+    const double y[] = {b->t_m, b->area_m2, b->inertia_m4, b->radius_m, b->slenderness,
+                        b->slenderness_limit, b->pcr_N};
+    for (size_t i = 0; i < sizeof x / sizeof x[0]; i++)
+        if (!(x[i] == y[i]))
+            fail_msg("field %zu: %a != %a", i, x[i], y[i]);
+    assert_int_equal(a->intermediate, b->intermediate);
+}
+
+/* aems_column_law (the crush tuning's root solve, issue 13 item 5): its t-independent terms
+ * against hand values (k2p 90 x 150, l 0.75 m, thin + weak: ε² = b²(b/6 + h/2)/(2(b + h)) =
+ * 0.0081 * 0.09 / 0.48 m², a = (l/ε)²/(4π² C) = 9.381591, 1 − a Sy/E = 0.99195864, l/ε1
+ * 151.753342); the thin inverse is eq. 18 written out here, bit for bit; one law evaluated
+ * at many walls and loads gives what a fresh aems_column_forward/inverse gives for each (the
+ * law keeps no state between calls), results bit for bit and the same errors, over a grid
+ * of members, both models, both axes. */
+static void test_column_law(void **state)
+{
+    (void)state;
+    aems_material mat = steel();
+    aems_member_input k2p = member("k2p", 0.75, AEMS_AXIS_WEAK);
+    aems_column_law law;
+    assert_int_equal(aems_column_law_init(&law, &k2p, AEMS_SECTION_THIN, &mat, NULL), AEMS_OK);
+    assert_rel(law.thin_d, 0.991958636218862, 1e-12);
+    assert_rel(law.slenderness_limit, 151.753342420769, 1e-12);
+    assert_abs(law.t_lim_m, 0.045, 1e-15);
+    {
+        double area, inertia, t;
+        aems_section_properties(AEMS_SECTION_THIN, AEMS_AXIS_WEAK, 0.09, 0.15, 1.0, &area,
+                                &inertia);
+        double lr = 0.75 / sqrt(inertia / area);
+        double a = lr * lr / 1.0 / (4.0 * M_PI * M_PI);
+        double d = 1.0 - a * mat.sy_Pa / mat.e_Pa;
+        assert_int_equal(aems_column_law_inverse(&law, 8.6e4, &t, NULL, NULL), AEMS_OK);
+        double want = 1.0 * 8.6e4 / (mat.sy_Pa * d) / (2.0 * (0.09 + 0.15));
+        if (!(t == want))
+            fail_msg("thin inverse %a, eq. 18 %a", t, want);
+    }
+    const double bs[] = {0.04, 0.09}, hs[] = {0.05, 0.15}, ls[] = {0.2, 0.75, 2.5};
+    const double tf[] = {0.005, 0.05, 0.3, 0.9, 1.0, 1.2}; /* t / (min(b, h)/2) */
+    int n_ok = 0, n_err = 0;
+    for (int model = 0; model < 2; model++)
+        for (int axis = 0; axis < 2; axis++)
+            for (size_t ib = 0; ib < 2; ib++)
+                for (size_t ih = 0; ih < 2; ih++)
+                    for (size_t il = 0; il < 3; il++) {
+                        aems_member_input m = member("grid", ls[il], (aems_axis)axis);
+                        m.b_m = bs[ib];
+                        m.h_m = hs[ih];
+                        aems_section_model sm = (aems_section_model)model;
+                        assert_int_equal(aems_column_law_init(&law, &m, sm, &mat, NULL), AEMS_OK);
+                        for (size_t it = 0; it < 6; it++) {
+                            double t = tf[it] * 0.5 * fmin(m.b_m, m.h_m), t1 = -1, t2 = -2;
+                            aems_column_props p, q;
+                            aems_error e1, e2;
+                            aems_error_clear(&e1);
+                            aems_error_clear(&e2);
+                            int rc1 = aems_column_forward(&m, sm, &mat, t, &p, &e1);
+                            int rc2 = aems_column_law_forward(&law, t, &q, &e2);
+                            assert_int_equal(rc1, rc2);
+                            assert_string_equal(e1.message, e2.message);
+                            if (rc1 == AEMS_OK)
+                                assert_props_same(&p, &q);
+                            /* loads around the section's: some beyond what it carries */
+                            double load = (rc1 == AEMS_OK ? p.pcr_N : 1e5) * (1.0 + 0.3 * it);
+                            int i1 = -1, i2 = -2;
+                            rc1 = aems_column_inverse(&m, sm, &mat, load, &t1, &i1, &e1);
+                            rc2 = aems_column_law_inverse(&law, load, &t2, &i2, &e2);
+                            assert_int_equal(rc1, rc2);
+                            assert_string_equal(e1.message, e2.message);
+                            if (rc1 == AEMS_OK) {
+                                if (!(t1 == t2))
+                                    fail_msg("inverse: %a != %a", t1, t2);
+                                assert_int_equal(i1, i2);
+                                n_ok++;
+                            } else {
+                                n_err++;
+                            }
+                        }
+                    }
+    assert_true(n_ok > 100 && n_err > 10); /* both kinds of outcome were compared */
+    /* the member checks: the same error as the plain calls */
+    k2p.eta = 0.0;
+    aems_error e1, e2;
+    aems_column_props p;
+    assert_int_equal(aems_column_law_init(&law, &k2p, AEMS_SECTION_THIN, &mat, &e1), AEMS_EINVAL);
+    assert_int_equal(aems_column_forward(&k2p, AEMS_SECTION_THIN, &mat, 1e-3, &p, &e2),
+                     AEMS_EINVAL);
+    assert_string_equal(e1.message, e2.message);
+    assert_contains(e1.message, "member k2p: eta = 0");
+}
+
 /* Beyond l/ε = 2π√(C E/Sy) (214.6 for Table 5's steel) eq. 17 gives a negative load: the
  * forward mode reports the member as slender (AEMS_EDESIGN) with l/ε, l/ε1 and the longest
  * l that passes, and the column design names it instead of a region's negative mean load. */
@@ -426,6 +522,7 @@ int main(void)
         cmocka_unit_test(test_slender_flag),       cmocka_unit_test(test_gauge_snap),
         cmocka_unit_test(test_names),
         cmocka_unit_test(test_forward_beyond_zero_load),
+        cmocka_unit_test(test_column_law),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

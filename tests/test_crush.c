@@ -21,6 +21,7 @@
 #include "aems/lms.h"
 #include "aems/filter.h"
 #include "aems/sweep.h"
+#include "crush_law.h"
 
 static void assert_abs(double got, double want, double tol)
 {
@@ -64,6 +65,66 @@ static aems_crush_member table5(double t_m, double l_m)
     m.su_Pa = 300e6;
     m.e_Pa = 210e9;
     return m;
+}
+
+/* crush_law (the crush tuning's root solve, issue 13 item 5): one law evaluated at many
+ * walls gives aems_crush_compute's Pm,dyn bit for bit, for every mode option, flow stress and
+ * speed, with walls alternating across the mode rule's C/t (each mode's rate factor is kept
+ * apart); a wall or member the checks refuse gives aems_crush_compute's error. */
+static void test_crush_law(void **state)
+{
+    (void)state;
+    const aems_flow_stress flows[] = {AEMS_FLOW_ULTIMATE, AEMS_FLOW_MEAN, AEMS_FLOW_YIELD};
+    const double speeds[] = {0.0, 10.0, 30.0};
+    /* C/t 60, 8, 120, 10, 30, 5, 10.8, 150: both sides of AEMS_CRUSH_CT_EXTENSIONAL_MAX */
+    const double ct[] = {60, 8, 120, 10, 30, 5, 10.8, 150};
+    int n = 0, n_ext = 0;
+    for (int mode = 0; mode < 4; mode++)
+        for (size_t f = 0; f < 3; f++)
+            for (size_t k = 0; k < 3; k++) {
+                aems_crush_options opt = {(aems_crush_mode)mode, flows[f]};
+                aems_crush_member m = table5(0.0, 0.35);
+                m.rate_d_per_s = 40.4;
+                m.rate_q = 5.0;
+                crush_law law;
+                crush_law_init(&law, &m, &opt, speeds[k]);
+                for (size_t i = 0; i < sizeof ct / sizeof ct[0]; i++) {
+                    double pm = -1.0;
+                    m.t_m = 0.12 / ct[i];
+                    aems_crush_result r;
+                    assert_int_equal(aems_crush_compute(&m, &opt, speeds[k], &r, NULL), AEMS_OK);
+                    assert_int_equal(crush_law_pm_dynamic(&law, m.t_m, &pm, NULL), AEMS_OK);
+                    if (!(pm == r.pm_dynamic_N))
+                        fail_msg("mode %d flow %zu V %g C/t %g: %a != %a", mode, f, speeds[k],
+                                 ct[i], pm, r.pm_dynamic_N);
+                    n_ext += r.mode == AEMS_CRUSH_EXTENSIONAL;
+                    n++;
+                }
+            }
+    assert_int_equal(n, 4 * 3 * 3 * 8);
+    assert_true(n_ext > 0 && n_ext < n);
+    /* refused walls and members: aems_crush_compute's error */
+    aems_crush_member m = table5(0.0, 0.35);
+    const double bad_t[] = {0.045, 0.05, 0.0, -1e-3, NAN, INFINITY};
+    for (int pass = 0; pass < 2; pass++) {
+        crush_law law;
+        crush_law_init(&law, &m, NULL, 10.0);
+        for (size_t i = 0; i < sizeof bad_t / sizeof bad_t[0] + pass; i++) {
+            double t = i < sizeof bad_t / sizeof bad_t[0] ? bad_t[i] : 1.5e-3, pm;
+            aems_crush_member mt = m;
+            mt.t_m = t;
+            aems_crush_result r;
+            aems_error e1, e2;
+            aems_error_clear(&e1);
+            aems_error_clear(&e2);
+            int rc1 = aems_crush_compute(&mt, NULL, 10.0, &r, &e1);
+            int rc2 = crush_law_pm_dynamic(&law, t, &pm, &e2);
+            assert_int_equal(rc1, rc2);
+            assert_string_equal(e1.message, e2.message);
+            assert_int_equal(rc1, AEMS_EINVAL); /* every wall of pass 0, every member of pass 1 */
+        }
+        m.su_Pa = 100e6; /* second pass: σu < σy, refused at every wall */
+    }
 }
 
 static void test_check_values(void **state)
@@ -911,6 +972,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_check_values),   cmocka_unit_test(test_table5_members),
+        cmocka_unit_test(test_crush_law),
         cmocka_unit_test(test_mode_rule_ends), cmocka_unit_test(test_static_speed),
         cmocka_unit_test(test_flow_stress),    cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_design_check_table5),
