@@ -343,45 +343,41 @@ static void test_column_law(void **state)
     const double bs[] = {0.04, 0.09}, hs[] = {0.05, 0.15}, ls[] = {0.2, 0.75, 2.5};
     const double tf[] = {0.005, 0.05, 0.3, 0.9, 1.0, 1.2}; /* t / (min(b, h)/2) */
     int n_ok = 0, n_err = 0;
-    for (int model = 0; model < 2; model++)
-        for (int axis = 0; axis < 2; axis++)
-            for (size_t ib = 0; ib < 2; ib++)
-                for (size_t ih = 0; ih < 2; ih++)
-                    for (size_t il = 0; il < 3; il++) {
-                        aems_member_input m = member("grid", ls[il], (aems_axis)axis);
-                        m.b_m = bs[ib];
-                        m.h_m = hs[ih];
-                        aems_section_model sm = (aems_section_model)model;
-                        assert_int_equal(aems_column_law_init(&law, &m, sm, &mat, NULL), AEMS_OK);
-                        for (size_t it = 0; it < 6; it++) {
-                            double t = tf[it] * 0.5 * fmin(m.b_m, m.h_m), t1 = -1, t2 = -2;
-                            aems_column_props p, q;
-                            aems_error e1, e2;
-                            aems_error_clear(&e1);
-                            aems_error_clear(&e2);
-                            int rc1 = aems_column_forward(&m, sm, &mat, t, &p, &e1);
-                            int rc2 = aems_column_law_forward(&law, t, &q, &e2);
-                            assert_int_equal(rc1, rc2);
-                            assert_string_equal(e1.message, e2.message);
-                            if (rc1 == AEMS_OK)
-                                assert_props_same(&p, &q);
-                            /* loads around the section's: some beyond what it carries */
-                            double load = (rc1 == AEMS_OK ? p.pcr_N : 1e5) * (1.0 + 0.3 * it);
-                            int i1 = -1, i2 = -2;
-                            rc1 = aems_column_inverse(&m, sm, &mat, load, &t1, &i1, &e1);
-                            rc2 = aems_column_law_inverse(&law, load, &t2, &i2, &e2);
-                            assert_int_equal(rc1, rc2);
-                            assert_string_equal(e1.message, e2.message);
-                            if (rc1 == AEMS_OK) {
-                                if (!(t1 == t2))
-                                    fail_msg("inverse: %a != %a", t1, t2);
-                                assert_int_equal(i1, i2);
-                                n_ok++;
-                            } else {
-                                n_err++;
-                            }
-                        }
-                    }
+    for (int k = 0; k < 2 * 2 * 2 * 2 * 3; k++) { /* model, axis, b, h, l */
+        aems_section_model sm = (aems_section_model)(k % 2);
+        aems_member_input m = member("grid", ls[k / 16], (aems_axis)(k / 2 % 2));
+        m.b_m = bs[k / 4 % 2];
+        m.h_m = hs[k / 8 % 2];
+        assert_int_equal(aems_column_law_init(&law, &m, sm, &mat, NULL), AEMS_OK);
+        for (size_t it = 0; it < 6; it++) {
+            double t = tf[it] * 0.5 * fmin(m.b_m, m.h_m), t1 = -1, t2 = -2;
+            aems_column_props p, q;
+            aems_error e1, e2;
+            aems_error_clear(&e1);
+            aems_error_clear(&e2);
+            int rc1 = aems_column_forward(&m, sm, &mat, t, &p, &e1);
+            int rc2 = aems_column_law_forward(&law, t, &q, &e2);
+            assert_int_equal(rc1, rc2);
+            assert_string_equal(e1.message, e2.message);
+            if (rc1 == AEMS_OK)
+                assert_props_same(&p, &q);
+            /* loads around the section's: some beyond what it carries */
+            double load = (rc1 == AEMS_OK ? p.pcr_N : 1e5) * (1.0 + 0.3 * it);
+            int i1 = -1, i2 = -2;
+            rc1 = aems_column_inverse(&m, sm, &mat, load, &t1, &i1, &e1);
+            rc2 = aems_column_law_inverse(&law, load, &t2, &i2, &e2);
+            assert_int_equal(rc1, rc2);
+            assert_string_equal(e1.message, e2.message);
+            if (rc1 == AEMS_OK) {
+                if (!(t1 == t2))
+                    fail_msg("inverse: %a != %a", t1, t2);
+                assert_int_equal(i1, i2);
+                n_ok++;
+            } else {
+                n_err++;
+            }
+        }
+    }
     assert_true(n_ok > 100 && n_err > 10); /* both kinds of outcome were compared */
     /* the member checks: the same error as the plain calls */
     k2p.eta = 0.0;
