@@ -7,7 +7,9 @@
  * the row). Whole rows of the 10^6 grid are run because the crush tuning's warm start works
  * along r: its cost per point depends on the r step, not on how many γ rows there are.
  * Then where the time of one point goes (LMS run with the uniform a1 samples, LMS run
- * metrics-only, CFC 60 + 3 ms clip), as medians of thread CPU time over 2000 points. The
+ * metrics-only, CFC 60 + 3 ms clip), as medians of thread CPU time over 2000 points, and
+ * the sweep's three filtered measures one by one (-a1/g, the OLC on CFC 180, the CFC 60
+ * peak and clip of aems_decel_measures). The
  * sweep lines give wall time and process CPU time: on a shared machine the CPU figure is
  * what dedicated cores would do.
  *
@@ -22,6 +24,7 @@
 
 #include "aems/filter.h"
 #include "aems/pipeline.h"
+#include "aems/pulse.h"
 #include "aems/sweep.h"
 
 /* CPU time of the calling thread (the breakdown: immune to other jobs on the machine). */
@@ -75,6 +78,9 @@ static int breakdown(size_t samples, double rtol, int method)
     double *t_a1 = malloc(samples * sizeof *t_a1), *t_m = malloc(samples * sizeof *t_m);
     double *t_f = malloc(samples * sizeof *t_f), *steps = malloc(samples * sizeof *steps);
     double *events = malloc(samples * sizeof *events);
+    /* the sweep's own per-point measures, each on its own (filtered_measures in sweep.c) */
+    double *t_d = malloc(samples * sizeof *t_d), *t_o = malloc(samples * sizeof *t_o);
+    double *t_dm = malloc(samples * sizeof *t_dm);
     double buf[4096];
     aems_cfc_coeffs cfc;
     aems_cfc_coeffs_compute(60.0, 1e-4, &cfc, NULL);
@@ -107,6 +113,21 @@ static int breakdown(size_t samples, double rtol, int method)
         (void)clip;
         (void)peak;
         double t3 = thread_cpu_s();
+        aems_decel_from_a1(res.a1_m_per_s2, n, buf);
+        double t4 = thread_cpu_s();
+        aems_olc_result olc;
+        volatile int olc_rc = aems_olc_compute(buf, n, 1e-4, c.v0_m_per_s,
+                                               AEMS_OLC_CFC_DEFAULT, &olc, NULL);
+        (void)olc_rc;
+        double t5 = thread_cpu_s();
+        double dm_peak, dm_clip;
+        aems_decel_measures(&cfc, buf, n, 1e-4, 3e-3, &dm_peak, &dm_clip);
+        volatile double dm_sink = dm_peak + dm_clip;
+        (void)dm_sink;
+        double t6 = thread_cpu_s();
+        t_d[ok] = t4 - t3;
+        t_o[ok] = t5 - t4;
+        t_dm[ok] = t6 - t5;
         t_m[ok] = t1 - t0;
         t_a1[ok] = t2 - t1;
         t_f[ok] = t3 - t2;
@@ -124,7 +145,16 @@ static int breakdown(size_t samples, double rtol, int method)
                    1e6 * t_fail / (double)n_fail);
         printf("a1 sampling costs %.0f %% of a run; the filter %.0f %% of a point\n",
                100.0 * (ma - mm) / ma, 100.0 * mf / (ma + mf));
+        double md = median(t_d, ok), mo = median(t_o, ok), mdm = median(t_dm, ok);
+        printf("the sweep's filtered measures per point (median thread CPU of %zu): -a1/g %.2f "
+               "us, OLC (CFC 180) %.2f us, CFC 60 peak + 3 ms clip (aems_decel_measures) %.2f "
+               "us; together %.2f us = %.0f %% of LMS + a1\n",
+               ok, 1e6 * md, 1e6 * mo, 1e6 * mdm, 1e6 * (md + mo + mdm),
+               100.0 * (md + mo + mdm) / ma);
     }
+    free(t_d);
+    free(t_o);
+    free(t_dm);
     free(t_a1);
     free(t_m);
     free(t_f);

@@ -261,6 +261,293 @@ static void test_clip_matches_definition(void **state)
     }
 }
 
+/* --- Issue 13 item 5: the faster filter, clip and measures against the previous code. ---
+ * The previous implementations, written out plainly here (one sample a turn; the clip over
+ * all segments: quickselect of the m-th largest segment minimum, the segments reaching it,
+ * bisection on the whole sum): the new code must give the same doubles bit for bit. */
+
+static double old_fmax(double x, double y)
+{
+    if (x > y)
+        return x;
+    if (x <= y)
+        return y;
+    return x != x ? y : x;
+}
+
+static double old_fmin(double x, double y)
+{
+    if (x < y)
+        return x;
+    if (x >= y)
+        return y;
+    return x != x ? y : x;
+}
+
+static void old_pass(const aems_cfc_coeffs *c, const double *x, double *y, size_t n,
+                     int backward)
+{
+    if (n == 0)
+        return;
+    ptrdiff_t step = backward ? -1 : 1;
+    ptrdiff_t i = backward ? (ptrdiff_t)n - 1 : 0;
+    double x1 = x[i], x2 = x[i], y1 = x[i], y2 = x[i];
+    for (size_t k = 0; k < n; k++, i += step) {
+        double xi = x[i];
+        double yi = c->a0 * xi + c->a1 * x1 + c->a2 * x2 + c->b1 * y1 + c->b2 * y2;
+        x2 = x1;
+        x1 = xi;
+        y2 = y1;
+        y1 = yi;
+        y[i] = yi;
+    }
+}
+
+static double old_time(const double *seg, size_t n, double dt, double L)
+{
+    double t = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        double lo = seg[2 * k], hi = seg[2 * k + 1];
+        if (lo >= L)
+            t += dt;
+        else if (hi > L)
+            t += dt * (hi - L) / (hi - lo);
+    }
+    return t;
+}
+
+static double old_kth_largest(double *v, size_t n, size_t k)
+{
+    size_t left = 0, right = n - 1, want = k - 1;
+    while (left < right) {
+        double pivot = v[left + (right - left) / 2];
+        size_t i = left, j = right;
+        while (i <= j) {
+            while (v[i] > pivot)
+                i++;
+            while (v[j] < pivot)
+                j--;
+            if (i <= j) {
+                double t = v[i];
+                v[i] = v[j];
+                v[j] = t;
+                i++;
+                if (j == 0)
+                    break;
+                j--;
+            }
+        }
+        if (want <= j)
+            right = j;
+        else if (want >= i)
+            left = i;
+        else
+            return v[want];
+    }
+    return v[want];
+}
+
+static double old_clip(const double *y, size_t n, double dt, double dur)
+{
+    if (n < 2 || !(dt > 0.0) || !(dur >= 0.0) || (double)(n - 1) * dt < dur * (1.0 - 1e-12))
+        return NAN;
+    size_t ns = n - 1;
+    double hi = y[0];
+    for (size_t i = 1; i < n; i++)
+        hi = old_fmax(hi, y[i]);
+    size_t m = (size_t)ceil(dur / dt - 1e-9);
+    if (m == 0)
+        return hi;
+    if (m > ns)
+        m = ns;
+    double *seg = malloc(2 * ns * sizeof *seg);
+    assert_non_null(seg);
+    for (size_t i = 0; i < ns; i++)
+        seg[i] = old_fmin(y[i], y[i + 1]);
+    double lo = old_kth_largest(seg, ns, m);
+    size_t nc = 0;
+    for (size_t i = 0; i < ns; i++) {
+        double a = old_fmin(y[i], y[i + 1]), b = old_fmax(y[i], y[i + 1]);
+        if (b >= lo) {
+            seg[2 * nc] = a;
+            seg[2 * nc + 1] = b;
+            nc++;
+        }
+    }
+    if (old_time(seg, nc, dt, hi) >= dur) {
+        free(seg);
+        return hi;
+    }
+    for (int it = 0; it < 200; it++) {
+        double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi)
+            break;
+        if (old_time(seg, nc, dt, mid) >= dur)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    free(seg);
+    return lo;
+}
+
+/* The same double, bit for bit (NaN equals NaN, 0 differs from -0). */
+static int same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static unsigned long long lcg_state = 20261221;
+static double lcg_uniform(void)
+{
+    lcg_state = lcg_state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(lcg_state >> 11) / 9007199254740992.0;
+}
+
+/* Signal family `kind` over n samples: crash-like pulses (a half sine of random height and
+ * length with noise, filtered or not), ties (whole g), flat, signed zeros, negative, a
+ * single spike, a plateau of exactly 3 ms, a long flat top (more candidates than the fast
+ * path keeps), values so large their sum overflows, and NaN / infinity. */
+#define SIGNAL_KINDS 13
+static void make_signal(int kind, double *y, size_t n)
+{
+    double amp = 5.0 + 60.0 * lcg_uniform(), len = 0.2 + 0.8 * lcg_uniform();
+    for (size_t i = 0; i < n; i++) {
+        double s = sin(M_PI * (double)i / ((double)n * len));
+        double pulse = (double)i < (double)n * len ? amp * s : 0.0;
+        switch (kind) {
+        case 0: y[i] = pulse + 2.0 * (lcg_uniform() - 0.5); break;
+        case 1: y[i] = pulse; break;
+        case 2: y[i] = floor(40.0 * lcg_uniform()); break;
+        case 3: y[i] = 7.25; break;
+        case 4: y[i] = lcg_uniform() < 0.5 ? 0.0 : -0.0; break;
+        case 5: y[i] = -pulse - 1.0; break;
+        case 6: y[i] = i == n / 3 ? 100.0 : 0.0; break;
+        case 7: y[i] = floor(pulse); break;
+        case 8: y[i] = i < n / 4 ? 50.0 * (double)i / (double)(n / 4 + 1) : 50.0; break;
+        case 9: y[i] = 1e307 * (1.0 + lcg_uniform()); break;
+        case 10: y[i] = lcg_uniform() < 0.5 ? -0.0 : -3.0 * lcg_uniform(); break;
+        case 11: y[i] = pulse; break;
+        default: y[i] = pulse; break;
+        }
+    }
+    if (kind == 6 && n > 2)
+        y[n / 3 + 1] = 100.0; /* a spike of one segment at the top */
+    if (kind == 11 && n > 40) {
+        /* a plateau of exactly 3 ms (31 samples = 30 segments at 1e-4 s) above the rest */
+        size_t i0 = n / 5;
+        for (size_t i = i0; i < i0 + 31 && i < n; i++)
+            y[i] = 80.0;
+    }
+    if (kind == 12 && n > 3)
+        y[(size_t)(lcg_uniform() * (double)(n - 1))] = lcg_uniform() < 0.5 ? NAN : INFINITY;
+}
+
+/* aems_clip_level equals the previous clip bit for bit on every signal family, record
+ * lengths from 2 samples (shorter than the clip: NAN) to 1500, clip durations from 0 to
+ * 10 ms and two sampling intervals. */
+static void test_clip_bitwise_previous(void **state)
+{
+    (void)state;
+    static double y[1500];
+    const double durs[] = {0.0, 1e-4, 3e-4, 2.95e-3, 3e-3, 1e-2};
+    const double dts[] = {1e-4, 5e-5};
+    size_t checked = 0, nan_seen = 0;
+    for (int trial = 0; trial < 1200; trial++) {
+        int kind = trial % SIGNAL_KINDS;
+        size_t n = trial % 7 == 0 ? 2 + (size_t)trial % 40 : 2 + (size_t)(lcg_uniform() * 1498);
+        make_signal(kind, y, n);
+        for (size_t d = 0; d < sizeof durs / sizeof *durs; d++)
+            for (size_t k = 0; k < 2; k++) {
+                double want = old_clip(y, n, dts[k], durs[d]);
+                double got = aems_clip_level(y, n, dts[k], durs[d]);
+                if (!same_bits(got, want))
+                    fail_msg("kind %d n %zu dt %g dur %g: got %a, previous %a", kind, n,
+                             dts[k], durs[d], got, want);
+                checked++;
+                nan_seen += isnan(want);
+            }
+    }
+    assert_true(checked == 1200 * 12);
+    assert_true(nan_seen > 100); /* the short records did come up */
+    /* the edges named by the issue: 30 samples (2.9 ms) have no 3 ms clip, 31 have */
+    for (size_t i = 0; i < 31; i++)
+        y[i] = 10.0 + (double)(i % 5);
+    assert_true(isnan(aems_clip_level(y, 30, 1e-4, 3e-3)));
+    assert_true(same_bits(aems_clip_level(y, 31, 1e-4, 3e-3), old_clip(y, 31, 1e-4, 3e-3)));
+    assert_true(aems_clip_level(y, 31, 1e-4, 3e-3) == 10.0);
+}
+
+/* aems_cfc_pass and aems_cfc_filter equal the one-sample loop bit for bit: both directions,
+ * in place and not, every length from 0 to 9 and 1001, the J211 coefficients (a2 = a0: the
+ * kept product) and others (a2 != a0: the plain loop). */
+static void test_cfc_pass_bitwise_previous(void **state)
+{
+    (void)state;
+    static double x[1001], y[1001], r[1001], z[1001];
+    aems_cfc_coeffs c60, c180, odd;
+    assert_int_equal(aems_cfc_coeffs_compute(60.0, 1e-4, &c60, NULL), AEMS_OK);
+    assert_int_equal(aems_cfc_coeffs_compute(180.0, 1e-4, &c180, NULL), AEMS_OK);
+    odd = c60;
+    odd.a2 = 0.75 * c60.a0;
+    const aems_cfc_coeffs *cs[3] = {&c60, &c180, &odd};
+    for (size_t n = 0; n <= 1001; n = n < 9 ? n + 1 : 1001) {
+        for (size_t i = 0; i < n; i++)
+            x[i] = 50.0 * lcg_uniform() - 10.0;
+        for (int ci = 0; ci < 3; ci++)
+            for (int bw = 0; bw < 2; bw++) {
+                old_pass(cs[ci], x, r, n, bw);
+                aems_cfc_pass(cs[ci], x, y, n, bw);
+                assert_memory_equal(y, r, n * sizeof *y);
+                memcpy(z, x, n * sizeof *z);
+                aems_cfc_pass(cs[ci], z, z, n, bw);
+                assert_memory_equal(z, r, n * sizeof *z);
+            }
+        old_pass(&c180, x, r, n, 0);
+        old_pass(&c180, r, r, n, 1);
+        assert_int_equal(aems_cfc_filter(180.0, 1e-4, x, y, n, NULL), AEMS_OK);
+        assert_memory_equal(y, r, n * sizeof *y);
+        if (n == 1001)
+            break;
+    }
+}
+
+/* aems_decel_measures equals the previous sequence (check every sample finite, forward and
+ * backward pass in place, lms_fmax peak from -inf, the clip) bit for bit: the peak, the clip
+ * and the filtered record, on every signal family (a record with a NaN or an infinity: both
+ * NAN and the record untouched; one whose filter overflows: the plain path). */
+static void test_decel_measures_bitwise_previous(void **state)
+{
+    (void)state;
+    static double d[1500], r[1500];
+    aems_cfc_coeffs c;
+    assert_int_equal(aems_cfc_coeffs_compute(60.0, AEMS_DECEL_DT_S, &c, NULL), AEMS_OK);
+    for (int trial = 0; trial < 600; trial++) {
+        int kind = trial % SIGNAL_KINDS;
+        size_t n = trial % 9 == 0 ? (size_t)trial % 40 : 1 + (size_t)(lcg_uniform() * 1499);
+        make_signal(kind, d, n);
+        memcpy(r, d, n * sizeof *r);
+        double want_peak = NAN, want_clip = NAN;
+        int finite = n > 0;
+        for (size_t k = 0; k < n; k++)
+            finite = finite && isfinite(r[k]);
+        if (finite) {
+            old_pass(&c, r, r, n, 0);
+            old_pass(&c, r, r, n, 1);
+            want_peak = -INFINITY;
+            for (size_t k = 0; k < n; k++)
+                want_peak = old_fmax(want_peak, r[k]);
+            want_clip = old_clip(r, n, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S);
+        }
+        double peak, clip;
+        aems_decel_measures(&c, d, n, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, &peak, &clip);
+        if (!same_bits(peak, want_peak) || !same_bits(clip, want_clip))
+            fail_msg("kind %d n %zu: peak %a clip %a, previous %a %a", kind, n, peak, clip,
+                     want_peak, want_clip);
+        assert_memory_equal(d, r, n * sizeof *d);
+    }
+}
+
 /* aems_decel_measures (issue 11: the one CFC peak and 3 ms clip of the sweep and the pipeline):
  * on a half-sine pulse it equals aems_cfc_filter + the peak + aems_clip_level to the bit; a
  * record with a NaN sample has no measures (the sweep used to count it as 0 g). */
@@ -352,6 +639,9 @@ int main(void)
         cmocka_unit_test(test_clip_cumulative),
         cmocka_unit_test(test_clip_matches_definition),
         cmocka_unit_test(test_decel_measures),
+        cmocka_unit_test(test_clip_bitwise_previous),
+        cmocka_unit_test(test_cfc_pass_bitwise_previous),
+        cmocka_unit_test(test_decel_measures_bitwise_previous),
         cmocka_unit_test(test_history_cfc_interpolation),
         cmocka_unit_test(test_history_cfc60_record),
     };

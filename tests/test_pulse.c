@@ -13,6 +13,7 @@
 
 #include <cmocka.h>
 
+#include "aems/filter.h"
 #include "aems/lms.h"
 #include "aems/pulse.h"
 
@@ -221,6 +222,171 @@ static void test_pulse_lsdyna_cards(void **state)
     free(x);
 }
 
+/* --- Issue 13 item 5: the OLC integrated only as far as its searches go, against the
+ * previous code written out here (the whole record integrated first, the searches over the
+ * arrays, the same bisections, the filter in place on a copy; test_cfc.c holds the filter
+ * to the one-sample loop): the same result bit for bit. */
+
+static void old_at(const double *v, const double *s, double v0, size_t k, double u, double dt,
+                   double *vt, double *st)
+{
+    double dv = v[k + 1] - v[k];
+    *vt = v[k] + u * dv;
+    *st = s[k] + (v0 - v[k]) * u * dt - 0.5 * dv * u * u * dt;
+}
+
+static double old_restraint(double s2, double s1, double v0, double v2, double t2, double t1)
+{
+    return s2 - s1 - 0.5 * (v0 - v2) * (t2 - t1);
+}
+
+/* the bisection of the previous code on interval k: f = travel (restraint 0) or D */
+static double old_solve(const double *v, const double *s, double v0, double dt, size_t k,
+                        double t1, double s1, int restraint, double target)
+{
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 200 && hi - lo > 1e-15; i++) {
+        double mid = 0.5 * (lo + hi), vt, st;
+        old_at(v, s, v0, k, mid, dt, &vt, &st);
+        double f = restraint ? old_restraint(st, s1, v0, vt, ((double)k + mid) * dt, t1) : st;
+        if (f < target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* The previous aems_olc_compute for valid arguments and a finite pulse. */
+static void old_olc(const double *decel_g, size_t n, double dt, double v0, double cfc,
+                    aems_olc_result *out)
+{
+    memset(out, 0, sizeof *out);
+    out->olc_g = out->t1_s = out->t2_s = out->v_t2_m_per_s = NAN;
+    out->cfc_hz = cfc > 0 ? cfc : 0;
+    double *a = malloc(3 * n * sizeof *a), *v = a + n, *s = a + 2 * n;
+    assert_non_null(a);
+    memcpy(a, decel_g, n * sizeof *a);
+    if (cfc > 0) /* in place on the copy, as before (test_cfc: equal to the old loop) */
+        assert_int_equal(aems_cfc_filter(cfc, dt, a, a, n, NULL), AEMS_OK);
+    v[0] = v0;
+    s[0] = 0;
+    for (size_t k = 1; k < n; k++) {
+        v[k] = v[k - 1] - 0.5 * (a[k - 1] + a[k]) * G * dt;
+        s[k] = s[k - 1] + (v0 - 0.5 * (v[k - 1] + v[k])) * dt;
+    }
+    size_t k = 0;
+    while (k + 1 < n && s[k + 1] < AEMS_OLC_FREE_TRAVEL_M)
+        k++;
+    if (k + 1 >= n) {
+        free(a);
+        return;
+    }
+    double u = old_solve(v, s, v0, dt, k, 0, 0, 0, AEMS_OLC_FREE_TRAVEL_M), v1, s1;
+    old_at(v, s, v0, k, u, dt, &v1, &s1);
+    double t1 = ((double)k + u) * dt;
+    size_t j = k;
+    while (j + 1 < n && old_restraint(s[j + 1], s1, v0, v[j + 1], (double)(j + 1) * dt, t1) <
+                            AEMS_OLC_RESTRAINT_TRAVEL_M)
+        j++;
+    if (j + 1 >= n) {
+        free(a);
+        return;
+    }
+    u = old_solve(v, s, v0, dt, j, t1, s1, 1, AEMS_OLC_RESTRAINT_TRAVEL_M);
+    double v2, s2;
+    old_at(v, s, v0, j, u, dt, &v2, &s2);
+    out->found = 1;
+    out->t1_s = t1;
+    out->t2_s = ((double)j + u) * dt;
+    out->v_t2_m_per_s = v2;
+    out->olc_g = (v0 - v2) / (out->t2_s - out->t1_s) / G;
+    free(a);
+}
+
+static int same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+/* Every field of the new OLC equals the previous one bit for bit on crash-like pulses
+ * (a half sine of random height and length plus noise, a rebound after it, whole-g ties,
+ * a pulse that accelerates the vehicle for a while, one that leaves it faster than v0), v0 5..35 m/s, records from 2 samples
+ * to 0.15 s, no filter, CFC 60 and CFC 180: found and not found both come up. A pulse with
+ * a NaN or an infinity anywhere is refused naming that sample, filter or not. */
+static void test_olc_bitwise_previous(void **state)
+{
+    (void)state;
+    static double x[1501];
+    unsigned long long seed = 1312;
+    size_t found = 0, not_found = 0;
+    const double cfcs[3] = {0.0, 60.0, AEMS_OLC_CFC_DEFAULT};
+    for (int trial = 0; trial < 900; trial++) {
+        double u[4];
+        for (int i = 0; i < 4; i++) {
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            u[i] = (double)(seed >> 11) / 9007199254740992.0;
+        }
+        size_t n = trial % 10 == 0 ? 2 + (size_t)trial % 30 : 2 + (size_t)(u[0] * 1499);
+        double amp = 5.0 + 45.0 * u[1], len = 0.02 + 0.1 * u[2], v0 = 5.0 + 30.0 * u[3];
+        for (size_t k = 0; k < n; k++) {
+            double t = (double)k * 1e-4;
+            seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+            double noise = (double)(seed >> 11) / 9007199254740992.0 - 0.5;
+            double p = t < len ? amp * sin(M_PI * t / len) : (t < 1.3 * len ? -0.2 * amp : 0);
+            switch (trial % 5) {
+            case 0: x[k] = p + noise; break;
+            case 1: x[k] = p; break;
+            case 2: x[k] = floor(p + 0.5); break;
+            case 3: x[k] = t < 0.2 * len ? -5.0 : p; break;
+            /* 50 g, then -100 g: the vehicle ends faster than v0, D(t2) > S(t2) − S(t1) */
+            default: x[k] = t < 0.02 ? 50.0 : (t < 0.02 + 0.5 * len ? -4.0 * amp : 0.0); break;
+            }
+        }
+        for (int ci = 0; ci < 3; ci++) {
+            aems_olc_result got, want;
+            assert_int_equal(aems_olc_compute(x, n, 1e-4, v0, cfcs[ci], &got, NULL), AEMS_OK);
+            old_olc(x, n, 1e-4, v0, cfcs[ci], &want);
+            if (got.found != want.found || !same_bits(got.olc_g, want.olc_g) ||
+                !same_bits(got.t1_s, want.t1_s) || !same_bits(got.t2_s, want.t2_s) ||
+                !same_bits(got.v_t2_m_per_s, want.v_t2_m_per_s) ||
+                !same_bits(got.cfc_hz, want.cfc_hz))
+                fail_msg("trial %d n %zu v0 %g CFC %g: found %d olc %a t2 %a, previous %d %a %a",
+                         trial, n, v0, cfcs[ci], got.found, got.olc_g, got.t2_s, want.found,
+                         want.olc_g, want.t2_s);
+            found += want.found;
+            not_found += !want.found;
+        }
+    }
+    assert_true(found > 300 && not_found > 300);
+    /* non-finite samples: refused, the first one named, whatever the filter */
+    for (size_t k = 0; k < 200; k++)
+        x[k] = 20.0;
+    for (int ci = 0; ci < 3; ci++)
+        for (size_t bad = 0; bad < 200; bad += 37) {
+            x[bad] = bad % 2 ? INFINITY : NAN;
+            aems_olc_result r;
+            aems_error err;
+            assert_int_equal(aems_olc_compute(x, 200, 1e-4, 10, cfcs[ci], &r, &err),
+                             AEMS_EINVAL);
+            char want[64];
+            snprintf(want, sizeof want, "sample %zu of the pulse", bad);
+            assert_non_null(strstr(err.message, want));
+            assert_false(r.found);
+            assert_true(isnan(r.olc_g));
+            x[bad] = 20.0;
+        }
+    /* a filter class too high for the sampling and a NaN: the NaN is named first, as before */
+    x[5] = NAN;
+    aems_olc_result r;
+    aems_error err;
+    assert_int_equal(aems_olc_compute(x, 200, 1e-4, 10, 5000.0, &r, &err), AEMS_EINVAL);
+    assert_non_null(strstr(err.message, "sample 5 of the pulse"));
+    x[5] = 20.0;
+    assert_int_equal(aems_olc_compute(x, 200, 1e-4, 10, 5000.0, &r, &err), AEMS_EINVAL);
+    assert_non_null(strstr(err.message, "CFC"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -228,6 +394,7 @@ int main(void)
         cmocka_unit_test(test_olc_half_sine),
         cmocka_unit_test(test_olc_short_record),
         cmocka_unit_test(test_olc_bad_input),
+        cmocka_unit_test(test_olc_bitwise_previous),
         cmocka_unit_test(test_pulse_lsdyna_cards),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

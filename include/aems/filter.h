@@ -47,11 +47,14 @@ void aems_cfc_pass(const aems_cfc_coeffs *c, const double *x, double *y, size_t 
 int aems_cfc_filter(double cfc, double dt_s, const double *x, double *y, size_t n,
                     aems_error *err);
 
+/* 1 when every x[0..n) is finite (0 if one is NaN or infinite): about one add a sample. */
+int aems_all_finite(const double *x, size_t n);
+
 /* The "clip" level of FMVSS 208 (S6.3): the highest level L that the signal, taken as the
  * piecewise-linear curve through its samples, is at or above for a cumulative duration of
  * at least duration_s (3 ms for the 3 ms clip). Exact for that curve. Returns NAN when the
- * record is shorter than duration_s, n < 2, or its scratch array (2n doubles) cannot be
- * allocated. */
+ * record is shorter than duration_s, n < 2, or its scratch array (2n doubles, needed only for
+ * a record with a non-finite sample or a long flat top) cannot be allocated. */
 double aems_clip_level(const double *y, size_t n, double dt_s, double duration_s);
 
 /* The payload deceleration in g of n uniform samples of the payload acceleration a1 (m/s^2):
