@@ -279,6 +279,13 @@ int main(int argc, char **argv)
                res.threads_used, res.n_points, res.lms_runs, res.n_run_failed, res.elapsed_s,
                rate, 1e6 / rate, rate / rate1, cpu, (double)res.n_points / cpu,
                1e6 * cpu / (double)res.n_points, cpu / res.elapsed_s);
+        /* what 10^6 points take on 2 cores that do nothing else: the CPU time, not the wall
+         * time (on a shared machine the wall time also counts the other jobs) */
+        double cpu_1e6_s = 1e6 * cpu / (double)res.n_points;
+        printf("  10^6 points on 2 dedicated cores (CPU time / 2): %.0f s", 0.5 * cpu_1e6_s);
+        if (tu)
+            printf("; issue 13's goal, under 60 s: %s", 0.5 * cpu_1e6_s < 60.0 ? "met" : "not met");
+        printf("\n");
         if (res.chosen >= 0)
             printf("  chosen r %.6g gamma %.6g (%.4g g)\n", res.points[res.chosen].r,
                    res.points[res.chosen].gamma, res.points[res.chosen].metrics.peak_decel_g);

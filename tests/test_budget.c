@@ -217,12 +217,53 @@ static void test_history_sink(void **state)
     aems_lms_result_free(&streamed);
 }
 
+/* The crush tuning's factors: a single run tunes from a cold start (3 x a paper run's base
+ * cost), a sweep point mostly warm from its neighbours (1.6 x, bench_sweep's measured ratio
+ * rounded up); the per-sample costs do not change. Table 2 case, t_end 0.1 s. */
+static void test_crush_estimates(void **state)
+{
+    (void)state;
+    aems_lms_case c;
+    aems_lms_case_validation(&c);
+    aems_lms_options o;
+    aems_lms_options_default(&o);
+    o.record_history = 0;
+    o.a1_dt_s = 1e-4;
+    aems_budget_estimate paper, crush;
+    aems_budget_estimate_init(&paper);
+    aems_budget_estimate_init(&crush);
+    aems_budget_add_run(&paper, &c, &o, 0, 0);
+    aems_budget_add_run(&crush, &c, &o, 1, 0);
+    double a1 = floor(c.t_end_s / 1e-4) + 1.0;
+    assert_close(paper.cpu_s, 150e-6 + a1 * 1e-7, 1e-12);
+    assert_close(crush.cpu_s, 3.0 * 150e-6 + a1 * 1e-7, 1e-12);
+
+    aems_sweep_config cfg;
+    aems_sweep_config_default(&cfg);
+    assert_int_equal(aems_sweep_grid_range(&cfg.r, 0.3, 3.0, 0.1, NULL), AEMS_OK);
+    assert_int_equal(aems_sweep_grid_range(&cfg.gamma, 0.6, 1.6, 0.1, NULL), AEMS_OK);
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    cfg.threads = 1;
+    double n = (double)(cfg.r.n * cfg.gamma.n), s = floor(cfg.base.t_end_s / cfg.cfc_dt_s) + 1.0;
+    aems_budget_estimate_init(&paper);
+    aems_budget_add_sweep(&paper, &cfg);
+    cfg.crush_columns = &ci;
+    aems_budget_estimate_init(&crush);
+    aems_budget_add_sweep(&crush, &cfg);
+    assert_close(paper.cpu_s, 1.25 * n * (150e-6 + s * 1e-7), 1e-12);
+    assert_close(crush.cpu_s, 1.25 * n * (1.6 * 150e-6 + s * 1e-7), 1e-12);
+    cfg.crush_columns = NULL;
+    aems_sweep_config_free(&cfg);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_run_estimate),
         cmocka_unit_test(test_paper_case_fits),
         cmocka_unit_test(test_sweep_estimate),
+        cmocka_unit_test(test_crush_estimates),
         cmocka_unit_test(test_parsers),
         cmocka_unit_test(test_history_sink),
     };

@@ -34,8 +34,14 @@
 #define A1_SAMPLE_CPU_S 1e-7
 #define HISTORY_SAMPLE_CPU_S 5e-6
 /* The crush tuning's springs (the tubes' envelopes) cost about 3 times the paper's per run
- * (bench_sweep after issue 13's speed-up: 332.7 us vs 123.6 us per point; 7.8 before). */
+ * from a cold start (closing-speed rounds from V0: bench_sweep's one-point breakdown, 2.6-3.2
+ * x paper), what a single run (aems run, aems lms) does. */
 #define CRUSH_CPU_FACTOR 3.0
+/* A crush-tuned sweep starts most points warm from their neighbours' closing speeds (one
+ * round), so a point costs far less than a cold one: bench_sweep 20000 2, CPU per point,
+ * crush / paper 1.38-1.48 in three runs (2026-12-21, docs/crush-model.md "Speed"), rounded
+ * up. */
+#define CRUSH_SWEEP_CPU_FACTOR 1.6
 
 void aems_budget_default(aems_budget *b)
 {
@@ -96,7 +102,7 @@ void aems_budget_add_sweep(aems_budget_estimate *e, const aems_sweep_config *cfg
         n *= g[i]->n > 0 ? (double)g[i]->n : 1.0;
     double t_end = cfg->base.t_end_s;
     double a1 = samples(t_end, cfg->cfc_dt_s);
-    double per_point = RUN_BASE_CPU_S * (cfg->crush_columns ? CRUSH_CPU_FACTOR : 1.0) +
+    double per_point = RUN_BASE_CPU_S * (cfg->crush_columns ? CRUSH_SWEEP_CPU_FACTOR : 1.0) +
                        a1 * A1_SAMPLE_CPU_S;
     int cores;
     int threads = sweep_threads(cfg->threads, n, &cores);
