@@ -113,6 +113,17 @@ $(BUILD)/src/%.o: src/%.c
 	@mkdir -p $(dir $@)
 	$(CC) -I$(dir $<) $(CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
 
+# The stages whose code runs for every sweep point (the LMS run, its filters, the crush
+# tuning's solve) are built at -O3 unless OPT is given: 11 % fewer instructions a sweep point
+# in both tunings, ~5-10 % less CPU time, and every result bit for bit as at -O2 (ISO C
+# mode: no contraction into FMAs, no reassociation; checked with %a dumps of whole sweeps;
+# docs/crush-model.md "Speed"). The other stages stay at -O2 (-O3 only adds gcc's
+# maybe-uninitialized false alarms there).
+HOT_STAGES := lms sweep crush column pulse
+ifeq ($(origin OPT),file)
+$(foreach s,$(HOT_STAGES),$(BUILD)/src/$(s)/%.o): OPT = -O3 -g
+endif
+
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(TEST_CPPFLAGS) $(CFLAGS) -MMD -MP -c $< -o $@
