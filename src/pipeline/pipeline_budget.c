@@ -39,7 +39,7 @@
 #define CRUSH_CPU_FACTOR 3.0
 /* A crush-tuned sweep starts most points warm from their neighbours' closing speeds (one
  * round), so a point costs far less than a cold one: bench_sweep 20000 2, CPU per point,
- * crush / paper 1.38-1.48 in three runs (2026-12-21, docs/crush-model.md "Speed"), rounded
+ * crush / paper 1.23-1.48 in six runs (2026-12-21, docs/crush-model.md "Speed"), rounded
  * up. */
 #define CRUSH_SWEEP_CPU_FACTOR 1.6
 
