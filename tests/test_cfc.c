@@ -548,6 +548,49 @@ static void test_decel_measures_bitwise_previous(void **state)
     }
 }
 
+/* aems_cfc_filter_pair (the sweep's OLC filter, CFC 180, and rule 5's CFC 60 side by side)
+ * gives each filter's output as aems_cfc_filter does, bit for bit, also with the CFC 60
+ * output written over the input; aems_decel_measures_filtered on it with the pair's peak is
+ * aems_decel_measures; a section that is not J211's (a2 != a0) is refused, nothing written. */
+static void test_cfc_filter_pair_bitwise(void **state)
+{
+    (void)state;
+    static double x[1500], ya[1500], yb[1500], wa[1500], wb[1500];
+    aems_cfc_coeffs c180, c60;
+    assert_int_equal(aems_cfc_coeffs_compute(180.0, AEMS_DECEL_DT_S, &c180, NULL), AEMS_OK);
+    assert_int_equal(aems_cfc_coeffs_compute(60.0, AEMS_DECEL_DT_S, &c60, NULL), AEMS_OK);
+    for (int trial = 0; trial < 400; trial++) {
+        int kind = trial % (SIGNAL_KINDS - 1); /* finite records: the sweep's precondition */
+        size_t n = trial % 9 == 0 ? 1 + (size_t)trial % 40 : 1 + (size_t)(lcg_uniform() * 1499);
+        make_signal(kind, x, n);
+        assert_int_equal(aems_cfc_filter(180.0, AEMS_DECEL_DT_S, x, wa, n, NULL), AEMS_OK);
+        memcpy(wb, x, n * sizeof *wb);
+        double want_peak, want_clip;
+        aems_decel_measures(&c60, wb, n, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, &want_peak,
+                            &want_clip);
+        double pk, peak, clip;
+        int in_place = trial % 2;
+        if (in_place)
+            memcpy(yb, x, n * sizeof *yb);
+        assert_int_equal(aems_cfc_filter_pair(&c180, &c60, in_place ? yb : x, ya, yb, n, &pk), 0);
+        assert_memory_equal(ya, wa, n * sizeof *ya);
+        assert_memory_equal(yb, wb, n * sizeof *yb);
+        if (aems_all_finite(x, n)) {
+            aems_decel_measures_filtered(yb, n, AEMS_DECEL_DT_S, AEMS_CLIP_DURATION_S, pk, &peak,
+                                         &clip);
+            if (!same_bits(peak, want_peak) || !same_bits(clip, want_clip))
+                fail_msg("kind %d n %zu: peak %a clip %a, one by one %a %a", kind, n, peak, clip,
+                         want_peak, want_clip);
+        }
+    }
+    aems_cfc_coeffs bad = c60;
+    bad.a2 = nextafter(bad.a0, 1.0);
+    ya[0] = yb[0] = 123.0;
+    double pk = 0.0;
+    assert_int_equal(aems_cfc_filter_pair(&c180, &bad, x, ya, yb, 10, &pk), -1);
+    assert_true(ya[0] == 123.0 && yb[0] == 123.0 && pk == 0.0);
+}
+
 /* aems_decel_measures (issue 11: the one CFC peak and 3 ms clip of the sweep and the pipeline):
  * on a half-sine pulse it equals aems_cfc_filter + the peak + aems_clip_level to the bit; a
  * record with a NaN sample has no measures (the sweep used to count it as 0 g). */
@@ -638,6 +681,7 @@ int main(void)
         cmocka_unit_test(test_clip_trapezoid),
         cmocka_unit_test(test_clip_cumulative),
         cmocka_unit_test(test_clip_matches_definition),
+        cmocka_unit_test(test_cfc_filter_pair_bitwise),
         cmocka_unit_test(test_decel_measures),
         cmocka_unit_test(test_clip_bitwise_previous),
         cmocka_unit_test(test_cfc_pass_bitwise_previous),

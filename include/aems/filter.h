@@ -70,6 +70,22 @@ void aems_decel_from_a1(const double *a1_m_per_s2, size_t n, double *decel_g);
 void aems_decel_measures(const aems_cfc_coeffs *c, double *decel_g, size_t n, double dt_s,
                          double clip_s, double *peak_g, double *clip_g);
 
+/* --- additive (issue 13 item 5) --- */
+
+/* Two phaseless J211 filters of one record x[0..n) at once: ya with section ca, yb with cb
+ * (ya and yb distinct; yb may be x), each aems_cfc_filter's output bit for bit, in less time
+ * than the two one after the other (the two recursions overlap). *peak_b: yb's largest
+ * value as its backward pass saw it, for aems_decel_measures_filtered. Both sections must be
+ * the J211 section (a2 == a0, as aems_cfc_coeffs_compute makes them): 0; otherwise -1 and
+ * nothing is written. */
+int aems_cfc_filter_pair(const aems_cfc_coeffs *ca, const aems_cfc_coeffs *cb,
+                         const double *x, double *ya, double *yb, size_t n, double *peak_b);
+
+/* aems_decel_measures on a record already filtered (by aems_cfc_filter_pair, whose peak_b
+ * is pk; the record must have been finite before the filter): the same peak and clip. */
+void aems_decel_measures_filtered(const double *decel_g, size_t n, double dt_s, double clip_s,
+                                  double pk, double *peak_g, double *clip_g);
+
 #ifdef __cplusplus
 }
 #endif

@@ -137,6 +137,66 @@ static double cfc_run(const aems_cfc_coeffs *c, const double *x, double *y, size
     return -INFINITY;
 }
 
+/* cfc_fwd_sym (backward 0) or cfc_bwd_sym (backward 1) for two sections side by side: xa
+ * into ya with ca, xb into yb with cb (forward: both read the record, xa = xb = x; backward:
+ * each its forward output, in place). The two recursions do not depend on each other, so in
+ * one loop each waits less for its own last result; each sample of each is the one-section
+ * loop's sum, so the same bits. Every sample is read before it is written. Returns yb's
+ * peak as cfc_bwd_sym does (meaningful backward). */
+static double cfc_pass_pair(const aems_cfc_coeffs *ca, const aems_cfc_coeffs *cb,
+                            const double *xa, const double *xb, double *ya, double *yb,
+                            size_t n, int backward)
+{
+    const double a0 = ca->a0, a1 = ca->a1, b1 = ca->b1, b2 = ca->b2;
+    const double c0 = cb->a0, c1 = cb->a1, d1 = cb->b1, d2 = cb->b2;
+    const ptrdiff_t step = backward ? -1 : 1;
+    ptrdiff_t i = backward ? (ptrdiff_t)n - 1 : 0;
+    double x1 = xa[i], y1 = x1, y2 = x1, p1 = a0 * x1, p2 = p1;           /* section a */
+    double w1 = xb[i], z1 = w1, z2 = w1, q1 = c0 * w1, q2 = q1, pk = -INFINITY; /* b */
+    size_t k = 0;
+    for (; k + 2 <= n; k += 2, i += 2 * step) {
+        double xs = xa[i], xt = xa[i + step], ws = xb[i], wt = xb[i + step];
+        double ps = a0 * xs, qs = c0 * ws;
+        double us = ps + a1 * x1 + p2 + b1 * y1 + b2 * y2;
+        double vs = qs + c1 * w1 + q2 + d1 * z1 + d2 * z2;
+        double pt = a0 * xt, qt = c0 * wt;
+        double ut = pt + a1 * xs + p1 + b1 * us + b2 * y1;
+        double vt = qt + c1 * ws + q1 + d1 * vs + d2 * z1;
+        ya[i] = us, ya[i + step] = ut;
+        yb[i] = vs, yb[i + step] = vt;
+        pk = pk > vs ? pk : vs;
+        pk = pk > vt ? pk : vt;
+        x1 = xt, p2 = ps, p1 = pt, y2 = us, y1 = ut;
+        w1 = wt, q2 = qs, q1 = qt, z2 = vs, z1 = vt;
+    }
+    if (k < n) {
+        double us = a0 * xa[i] + a1 * x1 + p2 + b1 * y1 + b2 * y2;
+        double vs = c0 * xb[i] + c1 * w1 + q2 + d1 * z1 + d2 * z2;
+        ya[i] = us;
+        yb[i] = vs;
+        pk = pk > vs ? pk : vs;
+    }
+    return pk;
+}
+
+/* Two J211 sections' phaseless filters of one record x: ya with ca, yb with cb (ya, yb
+ * distinct; yb may be x), each aems_cfc_filter's output bit for bit, and yb's peak for
+ * aems_decel_measures_filtered. Both sections must be the J211 section (a2 == a0, as
+ * aems_cfc_coeffs_compute makes them): 0; otherwise -1, nothing written. */
+int aems_cfc_filter_pair(const aems_cfc_coeffs *ca, const aems_cfc_coeffs *cb,
+                         const double *x, double *ya, double *yb, size_t n, double *peak_b)
+{
+    if (memcmp(&ca->a0, &ca->a2, sizeof ca->a0) != 0 ||
+        memcmp(&cb->a0, &cb->a2, sizeof cb->a0) != 0)
+        return -1;
+    *peak_b = -INFINITY;
+    if (n == 0)
+        return 0;
+    cfc_pass_pair(ca, cb, x, x, ya, yb, n, 0);
+    *peak_b = cfc_pass_pair(ca, cb, ya, yb, ya, yb, n, 1);
+    return 0;
+}
+
 /* One causal pass of the J211 section (cfc_run: the same bits as the one-sample loop). */
 void aems_cfc_pass(const aems_cfc_coeffs *c, const double *x, double *y, size_t n,
                    int backward)
@@ -619,6 +679,14 @@ void aems_decel_measures(const aems_cfc_coeffs *c, double *decel_g, size_t n, do
         return;
     cfc_run(c, decel_g, decel_g, n, 0);
     double pk = cfc_run(c, decel_g, decel_g, n, 1);
+    aems_decel_measures_filtered(decel_g, n, dt_s, clip_s, pk, peak_g, clip_g);
+}
+
+/* The second half of aems_decel_measures: the peak and clip of the filtered record y, given
+ * the backward pass's peak pk. */
+void aems_decel_measures_filtered(const double *decel_g, size_t n, double dt_s, double clip_s,
+                                  double pk, double *peak_g, double *clip_g)
+{
     size_t m;
     if (clip_window(n, dt_s, clip_s, &m) && m > 0 &&
         clip_top(decel_g, n, dt_s, clip_s, m, pk, peak_g, clip_g))

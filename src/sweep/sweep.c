@@ -82,6 +82,8 @@ typedef struct run_ctx {
     aems_lms_options opts;      /* main run: metrics + uniform a1 for the filter */
     aems_lms_options opts_dr;   /* rule-1 companion: metrics only */
     aems_cfc_coeffs cfc;
+    aems_cfc_coeffs olc_cfc;    /* the OLC's filter (olc_cfc_class), when olc_paired */
+    int olc_paired;             /* 1: the OLC's and rule 5's filters run as a pair */
     long *companions;           /* per point: 1 if a companion run was made */
     atomic_size_t points_done;  /* crush tuning: points of the finished chunks */
 } run_ctx;
@@ -92,6 +94,7 @@ typedef struct thread_state {
     aems_crush_tuned *crush;    /* crush tuning: this thread's tuned springs */
     int warm_kept;              /* crush tuning: the last point's warm start was kept */
     double *decel;              /* filtered deceleration in g, cap entries */
+    double *olc_pulse;          /* the OLC's filtered copy, cap entries */
     size_t cap;
 } thread_state;
 
@@ -126,7 +129,37 @@ static void thread_fini(void *state)
     aems_lms_result_free(&t->lms);
     free(t->crush);
     free(t->decel);
+    free(t->olc_pulse);
     free(t);
+}
+
+/* filtered_measures with the OLC's filter (CFC 180) and the CFC 60 filter of rule 5 run side
+ * by side (aems_cfc_filter_pair): the same OLC, peak and clip bit for bit as the OLC
+ * filtering its own copy and aems_decel_measures, in less time. The caller has checked that
+ * the record is finite (as aems_decel_measures does); t->decel ends CFC 60 filtered, as
+ * there. */
+static int paired_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, size_t n,
+                           aems_error *err)
+{
+    const double dt = x->cfg->cfc_dt_s;
+    double pk;
+    aems_cfc_filter_pair(&x->olc_cfc, &x->cfc, t->decel, t->olc_pulse, t->decel, n, &pk);
+    aems_olc_result olc;
+    aems_error e;
+    int rc;
+    if (aems_all_finite(t->olc_pulse, n)) {
+        rc = aems_olc_compute(t->olc_pulse, n, dt, p->v0_m_per_s, 0.0, &olc, &e);
+    } else { /* the OLC's filter overflowed: the OLC filters its own copy, as before */
+        aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->olc_pulse);
+        rc = aems_olc_compute(t->olc_pulse, n, dt, p->v0_m_per_s, x->cfg->olc_cfc_class, &olc,
+                              &e);
+    }
+    if (rc == AEMS_ENOMEM)
+        return aems_error_set(err, rc, "%s", e.message);
+    p->metrics.olc_g = rc == AEMS_OK ? olc.olc_g : NAN;
+    aems_decel_measures_filtered(t->decel, n, dt, x->cfg->clip_duration_s, pk, &p->cfc_peak_g,
+                                 &p->clip3ms_g);
+    return AEMS_OK;
 }
 
 /* The CFC-filtered payload deceleration (g) of the last run: its peak and its clip. */
@@ -137,13 +170,17 @@ static int filtered_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, a
     if (n == 0)
         return AEMS_OK;
     if (n > t->cap) {
-        double *d = realloc(t->decel, n * sizeof *d);
-        if (!d)
+        double *d = realloc(t->decel, n * sizeof *d), *o = d ? realloc(t->olc_pulse, n * sizeof *o) : NULL;
+        if (d)
+            t->decel = d;
+        if (!o)
             return aems_error_set(err, AEMS_ENOMEM, "sweep: out of memory for %zu samples", n);
-        t->decel = d;
+        t->olc_pulse = o;
         t->cap = n;
     }
     aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->decel);
+    if (x->olc_paired && n >= 2 && aems_all_finite(t->decel, n))
+        return paired_measures(x, t, p, n, err);
     /* the OLC on its own filter class (rule 6), before the CFC 60 pass below */
     aems_olc_result olc;
     aems_error e;
@@ -497,6 +534,12 @@ int aems_sweep_run(const aems_sweep_config *cfg, aems_sweep_result *res, aems_er
     rc = aems_cfc_coeffs_compute(cfg->cfc_class, cfg->cfc_dt_s, &x.cfc, err);
     if (rc != AEMS_OK)
         return rc;
+    /* the OLC filters its pulse (a class > 0) with the coefficients of that class at this
+     * interval, which aems_cfc_filter would compute for each point: computed once here; a
+     * class it refuses leaves the OLC to report that itself, point by point */
+    x.olc_paired = cfg->olc_cfc_class > 0.0 &&
+                   aems_cfc_coeffs_compute(cfg->olc_cfc_class, cfg->cfc_dt_s, &x.olc_cfc, NULL) ==
+                       AEMS_OK;
     x.opts = cfg->lms;
     x.opts.record_history = 0;
     x.opts.a1_dt_s = cfg->cfc_dt_s;
