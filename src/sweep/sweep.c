@@ -133,64 +133,54 @@ static void thread_fini(void *state)
     free(t);
 }
 
-/* filtered_measures with the OLC's filter (CFC 180) and the CFC 60 filter of rule 5 run side
- * by side (aems_cfc_filter_pair): the same OLC, peak and clip bit for bit as the OLC
- * filtering its own copy and aems_decel_measures, in less time. The caller has checked that
- * the record is finite (as aems_decel_measures does); t->decel ends CFC 60 filtered, as
- * there. */
-static int paired_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, size_t n,
-                           aems_error *err)
-{
-    const double dt = x->cfg->cfc_dt_s;
-    double pk;
-    aems_cfc_filter_pair(&x->olc_cfc, &x->cfc, t->decel, t->olc_pulse, t->decel, n, &pk);
-    aems_olc_result olc;
-    aems_error e;
-    int rc;
-    if (aems_all_finite(t->olc_pulse, n)) {
-        rc = aems_olc_compute(t->olc_pulse, n, dt, p->v0_m_per_s, 0.0, &olc, &e);
-    } else { /* the OLC's filter overflowed: the OLC filters its own copy, as before */
-        aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->olc_pulse);
-        rc = aems_olc_compute(t->olc_pulse, n, dt, p->v0_m_per_s, x->cfg->olc_cfc_class, &olc,
-                              &e);
-    }
-    if (rc == AEMS_ENOMEM)
-        return aems_error_set(err, rc, "%s", e.message);
-    p->metrics.olc_g = rc == AEMS_OK ? olc.olc_g : NAN;
-    aems_decel_measures_filtered(t->decel, n, dt, x->cfg->clip_duration_s, pk, &p->cfc_peak_g,
-                                 &p->clip3ms_g);
-    return AEMS_OK;
-}
-
-/* The CFC-filtered payload deceleration (g) of the last run: its peak and its clip. */
+/* The CFC-filtered payload deceleration (g) of the last run: its peak and its clip, and the
+ * OLC on its own filter class (rule 6). With the OLC's class > 0 and a finite record, the
+ * OLC's filter (CFC 180) and rule 5's CFC 60 run side by side (aems_cfc_filter_pair: the same
+ * bits as each filter alone, in less time); the OLC then reads its filtered copy, unless that
+ * overflowed, when it filters its own copy of the record as it does without the pair. */
 static int filtered_measures(run_ctx *x, thread_state *t, aems_sweep_point *p, aems_error *err)
 {
     size_t n = t->lms.n_a1;
+    const double dt = x->cfg->cfc_dt_s;
     p->cfc_peak_g = p->clip3ms_g = NAN;
     if (n == 0)
         return AEMS_OK;
     if (n > t->cap) {
-        double *d = realloc(t->decel, n * sizeof *d), *o = d ? realloc(t->olc_pulse, n * sizeof *o) : NULL;
+        double *d = realloc(t->decel, n * sizeof *d);
         if (d)
             t->decel = d;
-        if (!o)
+        double *o = d && x->olc_paired ? realloc(t->olc_pulse, n * sizeof *o) : NULL;
+        if (o)
+            t->olc_pulse = o;
+        if (!d || (x->olc_paired && !o))
             return aems_error_set(err, AEMS_ENOMEM, "sweep: out of memory for %zu samples", n);
-        t->olc_pulse = o;
         t->cap = n;
     }
     aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->decel);
-    if (x->olc_paired && n >= 2 && aems_all_finite(t->decel, n))
-        return paired_measures(x, t, p, n, err);
-    /* the OLC on its own filter class (rule 6), before the CFC 60 pass below */
+    int paired = x->olc_paired && n >= 2 && aems_all_finite(t->decel, n);
+    double pk = -INFINITY;
+    if (paired)
+        aems_cfc_filter_pair(&x->olc_cfc, &x->cfc, t->decel, t->olc_pulse, t->decel, n, &pk);
     aems_olc_result olc;
     aems_error e;
-    int rc = aems_olc_compute(t->decel, n, x->cfg->cfc_dt_s, p->v0_m_per_s,
+    int rc;
+    if (paired && aems_all_finite(t->olc_pulse, n)) {
+        rc = aems_olc_compute(t->olc_pulse, n, dt, p->v0_m_per_s, 0.0, &olc, &e);
+    } else {
+        if (paired) /* t->decel is filtered already: the record again, for the OLC's copy */
+            aems_decel_from_a1(t->lms.a1_m_per_s2, n, t->olc_pulse);
+        rc = aems_olc_compute(paired ? t->olc_pulse : t->decel, n, dt, p->v0_m_per_s,
                               x->cfg->olc_cfc_class, &olc, &e);
+    }
     if (rc == AEMS_ENOMEM)
         return aems_error_set(err, rc, "%s", e.message);
     p->metrics.olc_g = rc == AEMS_OK ? olc.olc_g : NAN;
-    aems_decel_measures(&x->cfc, t->decel, n, x->cfg->cfc_dt_s, x->cfg->clip_duration_s,
-                        &p->cfc_peak_g, &p->clip3ms_g);
+    if (paired)
+        aems_decel_measures_filtered(t->decel, n, dt, x->cfg->clip_duration_s, pk,
+                                     &p->cfc_peak_g, &p->clip3ms_g);
+    else
+        aems_decel_measures(&x->cfc, t->decel, n, dt, x->cfg->clip_duration_s, &p->cfc_peak_g,
+                            &p->clip3ms_g);
     return AEMS_OK;
 }
 
