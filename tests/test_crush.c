@@ -775,11 +775,11 @@ static void reference_tune(aems_lms_solver *s, aems_lms_result *r, const double 
     }
 }
 
-/* The closing speeds the run of the springs tuned at v gives (one round: G(v)); two rounds
- * (G(G(v))) with twice set. */
+/* The closing speeds n rounds give from v (n = 1: the run of the springs tuned at v, G(v);
+ * n = 2: G(G(v)), ...). */
 static void rounds_of(aems_lms_solver *s, aems_lms_result *r, const aems_lms_case *c,
                       const aems_column_input *ci, const aems_crush_design_options *o,
-                      const aems_lms_options *lo, const double v[2], int twice, double out[2])
+                      const aems_lms_options *lo, const double v[2], int n, double out[2])
 {
     static aems_crush_tuned tu;
     aems_lms_options opt = *lo;
@@ -787,7 +787,7 @@ static void rounds_of(aems_lms_solver *s, aems_lms_result *r, const aems_lms_cas
     opt.output_dt_s = 0.0;
     opt.a1_dt_s = 0.0;
     double x[2] = {v[0], v[1]};
-    for (int k = 0; k <= twice; k++) {
+    for (int k = 0; k < n; k++) {
         assert_int_equal(aems_crush_tune_springs(c, ci, o, x, &tu, NULL), AEMS_OK);
         assert_int_equal(aems_lms_solver_run(s, &tu.lms, &opt, r, NULL), AEMS_OK);
         aems_crush_closing_speeds(r, x);
@@ -802,18 +802,20 @@ static double dist(const double *a, const double *b)
 }
 
 /* Issue 13 item 5: the crush-tuned sweep against the reference, the crush tuning as it was
- * before the speed work: every point tuned alone from V0 with every round run (a 2-cycle to
+ * before the speed work: every point tuned alone from V0 with every round run (a cycle to
  * the cap), then run with the sweep's options; the rule-1 companion (Δr 0.05, off the grid)
  * from the point's settled speeds. Table 2 grid, 308 points, 23 of which never settle.
  * The sweep starts each point's rounds from the speeds extrapolated along its γ row and ends
- * a 2-cycle when its ends repeat within the iteration tolerance τ = 1e-6 m/s, so its speeds
+ * a cycle of 2 to 8 rounds when its newest speeds repeat those one period before within the
+ * iteration tolerance τ = 1e-6 m/s, so its speeds
  * differ from the reference's within what τ allows, not bit for bit. What is asserted:
  * 1. the crash mode, the mode at r + Δr, the settled / never-settled split and the chosen
  *    point are the reference's (identical);
  * 2. each point is, bit for bit, the run of the springs tuned at its own speeds v_s
  *    (p->v_close_m_per_s): only the speeds differ, nothing downstream of them;
  * 3. the speeds: both v_s and the reference's v_r are near-fixed points of F = G (one round)
- *    or, for the 2-cycles, F = G∘G; for a contraction with constant L between them
+ *    or, for a cycle of period p (the smallest p <= 8 with |G^p(v_r) − v_r| <= τ), F = G^p
+ *    (a point that never settles and has no such p: v_s is v_r, bit for bit); for a contraction with constant L between them
  *    |v_s − v_r| <= (|F(v_s) − v_s| + |F(v_r) − v_r|) / (1 − L), L measured at the two
  *    points (|F(v_s) − F(v_r)| / |v_s − v_r|, must be < 1); a settled v_s has
  *    |G(v_s) − v_s| <= τ;
@@ -855,7 +857,7 @@ static void test_crush_sweep_identical(void **state)
     aems_sweep_result_init(&ref);
     assert_int_equal(aems_sweep_result_alloc(&ref, res.n_r, res.n_gamma, 1, 1, NULL), AEMS_OK);
     const double tau = AEMS_CRUSH_TUNE_TOL_M_PER_S;
-    int unsettled = 0, companions = 0, warm = 0;
+    int unsettled = 0, companions = 0, warm = 0, periods[9] = {0};
     double max_dv = 0.0, max_dfp = 0.0, max_dx1 = 0.0;
     for (size_t i = 0; i < res.n_points; i++) {
         const aems_sweep_point *p = &res.points[i];
@@ -867,6 +869,18 @@ static void test_crush_sweep_identical(void **state)
         reference_tune(s, &r, NULL, &c, &ci, &cfg.crush, &dr_o, &tu);
         int cycle = tu.iterations == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
         unsettled += cycle;
+        int period = 1; /* of the rounds F = G^period whose near-fixed point v_r is */
+        if (cycle) {
+            double x[2] = {tu.v_m_per_s[0], tu.v_m_per_s[1]};
+            for (period = 1; period <= 8; period++) {
+                rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, x, 1, x);
+                if (period >= 2 && dist(x, tu.v_m_per_s) <= tau)
+                    break;
+            }
+            if (period > 8)
+                period = 0; /* no cycle: the sweep runs such a point to the cap too */
+            periods[period < 8 ? period : 8]++;
+        }
         warm += p->crush_warm;
         assert_int_equal(p->crush_rounds == AEMS_CRUSH_TUNE_MAX_ITERATIONS, cycle);
         double v_r[2] = {tu.v_m_per_s[0], tu.v_m_per_s[1]}, fp_r[2];
@@ -929,16 +943,19 @@ static void test_crush_sweep_identical(void **state)
         /* 3. the speeds within what the tolerance allows */
         double d = dist(v_s, v_r);
         max_dv = fmax(max_dv, d);
+        if (period == 0 && d > 0.0)
+            fail_msg("point %zu (r %g, gamma %g): no cycle, but not the cap's speeds", i, p->r,
+                     p->gamma);
         if (d > 0.0) {
             double f_s[2], f_r[2];
-            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_s, cycle, f_s);
-            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_r, cycle, f_r);
+            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_s, period, f_s);
+            rounds_of(s, &r, &c, &ci, &cfg.crush, &dr_o, v_r, period, f_r);
             double lip = dist(f_s, f_r) / d;
             if (!cycle && !(dist(f_s, v_s) <= tau))
                 fail_msg("point %zu: not settled, |G(v) - v| = %g", i, dist(f_s, v_s));
             if (!(lip < 1.0 && d <= (dist(f_s, v_s) + dist(f_r, v_r)) / (1.0 - lip)))
                 fail_msg("point %zu (r %g, gamma %g%s): |v_s - v_r| = %g, L %g, residuals %g %g",
-                         i, p->r, p->gamma, cycle ? ", 2-cycle" : "", d, lip, dist(f_s, v_s),
+                         i, p->r, p->gamma, cycle ? ", a cycle" : "", d, lip, dist(f_s, v_s),
                          dist(f_r, v_r));
         }
         /* 4. the peak forces */
@@ -951,7 +968,10 @@ static void test_crush_sweep_identical(void **state)
                          bound);
         }
     }
-    assert_int_equal(unsettled, 23); /* the 2-cycles */
+    assert_int_equal(unsettled, 23); /* the cycles */
+    print_message("never settled: %d (period 2: %d, 3: %d, 4: %d, 5-8: %d, none: %d)\n",
+                  unsettled, periods[2], periods[3], periods[4],
+                  periods[5] + periods[6] + periods[7] + periods[8], periods[0]);
     assert_true(companions > 0);
     assert_true(warm > 150);         /* the warm start does the work (measured: 181 of 308) */
     /* 1. the choice */
@@ -965,6 +985,61 @@ static void test_crush_sweep_identical(void **state)
     aems_lms_result_free(&r);
     aems_lms_solver_free(s);
     aems_sweep_result_free(&res);
+    aems_sweep_config_free(&cfg);
+}
+
+/* aems_crush_tune_on ends a cycle of the closing speeds (2 to 8 rounds) when it repeats bit
+ * for bit, with the cap's result: on the Table 2 grid every point's result (speeds, rounds,
+ * springs, walls) is the reference's, which runs every round to the cap, bit for bit, and
+ * the cycles of every period found there are among the points. */
+static void test_crush_tune_on_cap(void **state)
+{
+    (void)state;
+    static aems_column_input ci;
+    aems_column_input_validation(&ci);
+    aems_sweep_config cfg;
+    assert_int_equal(aems_sweep_config_preliminary(&cfg, NULL), AEMS_OK);
+    aems_lms_options o = cfg.lms;
+    o.record_history = 0;
+    o.a1_dt_s = 0.0;
+    aems_lms_solver *s;
+    assert_int_equal(aems_lms_solver_new(&s, NULL), AEMS_OK);
+    aems_lms_result r;
+    aems_lms_result_init(&r);
+    static aems_crush_tuned tu, ref;
+    int cycles = 0, longer = 0;
+    for (size_t ig = 0; ig < cfg.gamma.n; ig++)
+        for (size_t ir = 0; ir < cfg.r.n; ir++) {
+            aems_lms_case c = cfg.base;
+            c.r = cfg.r.v[ir];
+            c.gamma = cfg.gamma.v[ig];
+            reference_tune(s, &r, NULL, &c, &ci, &cfg.crush, &o, &ref);
+            assert_int_equal(aems_crush_tune_on(s, &r, NULL, &c, &ci, &cfg.crush, &o, &tu, NULL),
+                             AEMS_OK);
+            assert_int_equal(tu.iterations, ref.iterations);
+            if (!(tu.v_m_per_s[0] == ref.v_m_per_s[0] && tu.v_m_per_s[1] == ref.v_m_per_s[1]))
+                fail_msg("r %g gamma %g: speeds %.17g %.17g vs the cap's %.17g %.17g", c.r,
+                         c.gamma, tu.v_m_per_s[0], tu.v_m_per_s[1], ref.v_m_per_s[0],
+                         ref.v_m_per_s[1]);
+            for (int j = 0; j < 2; j++) {
+                assert_true(tu.tuning.spring[j].fp_N == ref.tuning.spring[j].fp_N);
+                assert_true(tu.tuning.spring[j].fs_N == ref.tuning.spring[j].fs_N);
+                assert_true(tu.lms.spring[j].s == ref.lms.spring[j].s);
+            }
+            for (size_t i = 0; i < ci.n_members; i++)
+                assert_true(tu.t_m[i] == ref.t_m[i]);
+            if (ref.iterations == AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
+                cycles++;
+                /* a cycle longer than 2: G(G(v)) is not v */
+                double x[2];
+                rounds_of(s, &r, &c, &ci, &cfg.crush, &o, ref.v_m_per_s, 2, x);
+                longer += !(x[0] == ref.v_m_per_s[0] && x[1] == ref.v_m_per_s[1]);
+            }
+        }
+    assert_int_equal(cycles, 23);
+    assert_true(longer >= 3); /* the grid has cycles of 3, 4 and 5-8 rounds */
+    aems_lms_result_free(&r);
+    aems_lms_solver_free(s);
     aems_sweep_config_free(&cfg);
 }
 
@@ -983,6 +1058,7 @@ int main(void)
         cmocka_unit_test(test_design_crush_settings),
         cmocka_unit_test(test_design_crush_bad),
         cmocka_unit_test(test_crush_sweep_identical),
+        cmocka_unit_test(test_crush_tune_on_cap),
         cmocka_unit_test(test_crush_result_one_serialiser),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

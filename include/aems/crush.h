@@ -304,9 +304,9 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
  * per call; `scratch` is overwritten: it holds the last LMS run, which is the run of the
  * tuned case out->lms with the options `lo` (their a1 samples too) plus a history of the
  * events (aems_crush_tune runs without a1 samples). v_start (nullable: V0 for both) starts
- * the closing-speed iteration, e.g. at a neighbouring case's settled speeds. A 2-cycle of
- * the speeds reached bit for bit (a crash mode that flips between rounds) ends the rounds
- * early with the result, and the count, the cap would give. */
+ * the closing-speed iteration, e.g. at a neighbouring case's settled speeds. A cycle of the
+ * speeds of 2 to 8 rounds reached bit for bit (crash modes that change from round to round
+ * and come back) ends the rounds early with the result, and the count, the cap would give. */
 int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
                        const double *v_start, const aems_lms_case *c,
                        const aems_column_input *ci,
@@ -320,9 +320,10 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
  *   (out->converged 1): the result, settled from that start. Not settled within warm_rounds:
  *   AEMS_OK with out->converged 0 and a result not to be used (the caller starts cold: a
  *   flipping crash mode, a far start).
- * - v_start NULL: the cold start from V0, but a 2-cycle of the speeds ends when both its
- *   ends repeat within AEMS_CRUSH_TUNE_TOL_M_PER_S instead of bit for bit (which takes ~2x
- *   the rounds): the result is the end the cap would give, within the tolerance. */
+ * - v_start NULL: the cold start from V0, but a cycle of the speeds (2 to 8 rounds) ends
+ *   when its newest speeds repeat those one period before within
+ *   AEMS_CRUSH_TUNE_TOL_M_PER_S instead of bit for bit (which takes ~2x the rounds): the
+ *   result is the round the cap would end on, within the tolerance. */
 int aems_crush_tune_fast(aems_lms_solver *solver, aems_lms_result *scratch,
                          const double *v_start, int warm_rounds, const aems_lms_case *c,
                          const aems_column_input *ci, const aems_crush_design_options *o,

@@ -198,7 +198,9 @@ typedef struct aems_lms_options {
     int stop_when_crushing; /* 1: end the run at the first event after which both springs
                              * have been in Z2 or Z3 (the crush tuning's closing speeds need
                              * no more); the result then covers [0, that event] only, its
-                             * metrics are of that part. 0 (default): run to t_end. */
+                             * metrics are of that part. 0 (default): run to t_end.
+                             * AEMS_LMS_PAUSE_WHEN_CRUSHING: pause there instead
+                             * (aems_lms_solver_paused, aems_lms_solver_resume). */
     /* --- additive fields (issue 12 F13) --- */
     /* Non-NULL (with record_history): each history sample is handed to history_sink as it
      * is made instead of being kept in the result (n_history stays 0), so a long history
@@ -244,6 +246,19 @@ void aems_lms_solver_free(aems_lms_solver *s);
  * partial history (n_history = 0). */
 int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
                         aems_lms_result *out, aems_error *err);
+
+/* stop_when_crushing = AEMS_LMS_PAUSE_WHEN_CRUSHING: the run stops at the first event after
+ * which both springs have been in Z2 or Z3 and aems_lms_solver_paused(s) is 1; the result's
+ * history, events and a1 samples then cover [0, that event] (its metrics are not final).
+ * aems_lms_solver_resume(s, out, err), with the same result, and the case and options of the
+ * run unchanged, runs it on to t_end: the result is then the unpaused run's, bit for bit (the
+ * same integration, stopped). Use: a caller that needs a run whole only if the part up to
+ * the crush says so (the crush tuning's rounds, issue 13 item 5). Any other run on s discards
+ * a paused one; a run that never pauses ends at t_end as usual (paused 0). Resume without a
+ * paused run of out: AEMS_EINVAL. */
+#define AEMS_LMS_PAUSE_WHEN_CRUSHING 2
+int aems_lms_solver_paused(const aems_lms_solver *s);
+int aems_lms_solver_resume(aems_lms_solver *s, aems_lms_result *out, aems_error *err);
 
 /* Convenience: solver_new + solver_run + solver_free. */
 int aems_lms_simulate(const aems_lms_case *c, const aems_lms_options *o, aems_lms_result *out,

@@ -475,12 +475,30 @@ int aems_crush_tune(const aems_lms_case *c, const aems_column_input *ci,
     return rc;
 }
 
+/* The longest cycle of the closing speeds the rounds look for (measured on the 20 000-point
+ * bench grid: the rounds that never settle end in cycles of 2 to 7 rounds, 97 % of them). */
+#define CRUSH_CYCLE_MAX 8
+
+/* The smallest period p (2 .. CRUSH_CYCLE_MAX) with which the round start speeds u[1 .. n]
+ * have reached a cycle: u[n] within tol of u[n - p] (tol 0: equal, bit for bit, so every
+ * later round repeats them), and u[n] more than 1e3 tol from u[n - 1] (a cycle of distinct
+ * crash modes, not an approach to a fixed point, which ends at the tolerance); 0 if none. */
+static int speeds_cycle(const double (*u)[2], int n, double tol)
+{
+    if (!(fmax(fabs(u[n][0] - u[n - 1][0]), fabs(u[n][1] - u[n - 1][1])) > 1e3 * tol))
+        return 0;
+    for (int p = 2; p <= CRUSH_CYCLE_MAX && n - p >= 1; p++)
+        if (fabs(u[n][0] - u[n - p][0]) <= tol && fabs(u[n][1] - u[n - p][1]) <= tol)
+            return p;
+    return 0;
+}
+
 /* The closing-speed rounds from v_start. max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS is a
  * warm start (aems_crush_tune_fast): its first round runs whole and it gives up (converged
- * 0) after max_rounds rounds, without the 2-cycle rule (a flipping mode is the cold start's
- * case). A 2-cycle ends when both its ends repeat within cycle_tol (0: bit for bit) and lie
- * more than 1e3 cycle_tol apart (a mode flip; not an alternating approach to a fixed point,
- * which ends at the tolerance). */
+ * 0) after max_rounds rounds, without the cycle rule (a flipping mode is the cold start's
+ * case). A cycle of 2 .. CRUSH_CYCLE_MAX rounds ends when the newest speeds repeat those of
+ * one period before within cycle_tol (0: bit for bit), with the result the cap's round
+ * would give. */
 static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double *v_start,
                        int max_rounds, double cycle_tol, const aems_lms_case *c,
                        const aems_column_input *ci, const aems_crush_design_options *o,
@@ -488,7 +506,10 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
 {
     const int warm = max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS;
     double v[2] = {v_start ? v_start[0] : c->v0_m_per_s, v_start ? v_start[1] : c->v0_m_per_s};
-    double v_before[2] = {NAN, NAN}; /* the speeds the previous round started from */
+    /* u[k]: the speeds round k starts from (u[it + 1]: those round it gives) */
+    double u[AEMS_CRUSH_TUNE_MAX_ITERATIONS + 2][2];
+    u[1][0] = v[0];
+    u[1][1] = v[1];
     /* A round needs the run only until both springs crush (their closing speeds); the
      * last round's run is the result's, whole and with lo's a1 samples. A round runs whole
      * when the last two changes of the speeds predict this one settles (they shrink
@@ -496,14 +517,19 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
      * all is run again whole. Either way each round's speeds, and the result, are those of
      * whole runs: the part is the same integration, stopped. A warm start expects to
      * settle in its first round, so that one runs whole, and a later one after a change
-     * of at most 3e-5 m/s (the rounds contract by 0.007-0.03: the next is <= 1e-6). */
-    aems_lms_options whole = *lo, part;
+     * of at most 3e-5 m/s (the rounds contract by 0.007-0.03: the next is <= 1e-6). A
+     * round run whole pauses when both springs crush (`pausing`) and goes on to t_end only
+     * when it is the result (settled, or the cycle's round the cap ends on): a prediction
+     * that fails costs the part, not the whole run. */
+    aems_lms_options whole = *lo, part, pausing;
     whole.record_history = 1;
     whole.output_dt_s = 0.0; /* events and end points: the yield is an event */
     whole.stop_when_crushing = 0;
     part = whole;
     part.a1_dt_s = 0.0;
     part.stop_when_crushing = 1;
+    pausing = whole;
+    pausing.stop_when_crushing = AEMS_LMS_PAUSE_WHEN_CRUSHING;
     int rc = AEMS_OK, ran_whole = 0;
     double dv1 = NAN, dv2 = NAN; /* the changes of the last two rounds */
     double e_J[2];
@@ -516,7 +542,9 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
         out->iterations = it;
         ran_whole = dv1 * dv1 / dv2 <= 1e-5 || it == AEMS_CRUSH_TUNE_MAX_ITERATIONS ||
                     (warm && (it == 1 || dv1 <= 3e-5));
-        if ((rc = aems_lms_solver_run(solver, &out->lms, ran_whole ? &whole : &part, r, err)))
+        const aems_lms_options *ro =
+            !ran_whole ? &part : it == AEMS_CRUSH_TUNE_MAX_ITERATIONS ? &whole : &pausing;
+        if ((rc = aems_lms_solver_run(solver, &out->lms, ro, r, err)))
             return rc;
         double vn[2] = {v[0], v[1]};
         aems_crush_closing_speeds(r, vn);
@@ -527,29 +555,34 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
             out->converged = 1;
             break;
         }
+        u[it + 1][0] = vn[0];
+        u[it + 1][1] = vn[1];
+        int period = 0;
         if (warm) {
             if (it == max_rounds)
                 return AEMS_OK; /* not settled: the caller starts cold */
-        } else if (fabs(vn[0] - v_before[0]) <= cycle_tol &&
-                   fabs(vn[1] - v_before[1]) <= cycle_tol && (cycle_tol == 0.0 || dv > 1e3 * cycle_tol) &&
-                   it < AEMS_CRUSH_TUNE_MAX_ITERATIONS) {
-            /* A 2-cycle reached exactly (the crash mode flips between two rounds, issue 13
-             * item 5): this round leads back, bit for bit, to the speeds of the previous
-             * one, so every later round repeats these two. The cap's result is this round's
-             * when the rounds left are even, the next one's when odd: stop there, as the
-             * cap would. */
-            if ((AEMS_CRUSH_TUNE_MAX_ITERATIONS - it) % 2) {
-                if ((rc = tune_springs_for(c, ci, o, vn, e_J, out, err)))
+        } else if (it < AEMS_CRUSH_TUNE_MAX_ITERATIONS &&
+                   (period = speeds_cycle((const double (*)[2])u, it + 1, cycle_tol)) > 0) {
+            /* A cycle reached (the crash mode changes from round to round and comes back
+             * after `period` rounds, issue 13 item 5): every later round repeats the rounds
+             * b = it + 1 - period .. it, so the cap's last round starts from the speeds
+             * u[b + (cap - b) mod period]; of the rounds that started from them (within
+             * cycle_tol) take the newest, and stop there, as the cap would. */
+            const int cap = AEMS_CRUSH_TUNE_MAX_ITERATIONS, b = it + 1 - period;
+            int j = b + (cap - b) % period;
+            while (j + period <= it + 1)
+                j += period;
+            if (j != it) {
+                if ((rc = tune_springs_for(c, ci, o, u[j], e_J, out, err)))
                     return rc;
-                out->v_next_m_per_s[0] = v[0]; /* the 2-cycle's other end */
-                out->v_next_m_per_s[1] = v[1];
+                const double *next = j + 1 <= it + 1 ? u[j + 1] : u[j + 1 - period];
+                out->v_next_m_per_s[0] = next[0]; /* the speeds its round leads to */
+                out->v_next_m_per_s[1] = next[1];
                 ran_whole = 0;
             }
             out->iterations = AEMS_CRUSH_TUNE_MAX_ITERATIONS;
             break;
         }
-        v_before[0] = v[0];
-        v_before[1] = v[1];
         v[0] = vn[0];
         v[1] = vn[1];
         dv2 = dv1;
@@ -557,6 +590,8 @@ static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double
     }
     if (!ran_whole)
         rc = aems_lms_solver_run(solver, &out->lms, &whole, r, err);
+    else if (aems_lms_solver_paused(solver))
+        rc = aems_lms_solver_resume(solver, r, err);
     return rc;
 }
 

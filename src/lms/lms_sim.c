@@ -31,6 +31,33 @@
 #define LMS_STR2(x) #x
 #define LMS_STR(x) LMS_STR2(x)
 
+typedef struct run_ctx {
+    aems_lms_solver *s;
+    const lms_integrator *in;
+    const aems_lms_case *c;
+    const aems_lms_options *o;
+    aems_lms_result *res;
+    int oom;
+    int sink_failed;             /* the history sink refused a sample: the run stops */
+    double last_sample_t;        /* time of the last history sample (-inf: none yet) */
+    double seg_d0[2], seg_w0[2]; /* crush and work of each spring at the segment start */
+    double work[2];              /* work up to the last event */
+    size_t next_out, next_a1;    /* index of the next uniform sample */
+    double t_last;               /* time of CVODE's previous return (or the segment start) */
+} run_ctx;
+
+/* The run loop's state between two returns of the integrator. It lives in the solver, so
+ * that a run paused when both springs crush (stop_when_crushing =
+ * AEMS_LMS_PAUSE_WHEN_CRUSHING) goes on from there when resumed. */
+typedef struct run_state {
+    run_ctx rc;
+    lms_integrator in;
+    double y[4], t;
+    int crushing[2]; /* spring j has been in Z2 or Z3 */
+    int stop;        /* the run's stop_when_crushing (0 once a paused run resumes) */
+    int paused;      /* 1 while a paused run waits for aems_lms_solver_resume */
+} run_state;
+
 struct aems_lms_solver {
     SUNContext ctx;
     N_Vector y, atol, tmp;
@@ -53,6 +80,7 @@ struct aems_lms_solver {
     double t_end;
     const char *what;          /* what failed, for the message */
     lms_taylor taylor;         /* AEMS_LMS_TAYLOR */
+    run_state run;             /* the current (or paused) run */
 };
 
 void aems_lms_options_default(aems_lms_options *o)
@@ -240,20 +268,6 @@ static int ensure_method(aems_lms_solver *s, int method, aems_error *err)
 }
 
 /* Everything the event callback and the sampling need during one run. */
-typedef struct run_ctx {
-    aems_lms_solver *s;
-    const lms_integrator *in;
-    const aems_lms_case *c;
-    const aems_lms_options *o;
-    aems_lms_result *res;
-    int oom;
-    int sink_failed;             /* the history sink refused a sample: the run stops */
-    double last_sample_t;        /* time of the last history sample (-inf: none yet) */
-    double seg_d0[2], seg_w0[2]; /* crush and work of each spring at the segment start */
-    double work[2];              /* work up to the last event */
-    size_t next_out, next_a1;    /* index of the next uniform sample */
-    double t_last;               /* time of CVODE's previous return (or the segment start) */
-} run_ctx;
 
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
@@ -723,63 +737,26 @@ static int cvode_begin(aems_lms_solver *s, const aems_lms_case *c, const aems_lm
     return AEMS_OK;
 }
 
-/* Tune and simulate one case over [0, t_end] (spec "State and motion", "Events", "Metrics"):
- * the integrator (CVODE or the Taylor series) moves between returns; at a root the
- * transitions and impacts are applied (lms_modes.c) and the integration restarts. */
-int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
-                        aems_lms_result *out, aems_error *err)
+/* The run loop from the state in s->run to t_end, or to the pause (AEMS_OK with
+ * s->run.paused set): the integrator moves between returns; at a root the transitions and
+ * impacts are applied (lms_modes.c) and the integration restarts. */
+static int run_loop(aems_lms_solver *s, aems_error *err)
 {
-    int code;
-    out->n_history = out->n_events = out->n_a1 = 0;
-    out->stats = (aems_lms_stats){0};
-    out->a1_dt_s = o->a1_dt_s;
-    if ((code = aems_lms_tune(c, &out->tuning, err)) != AEMS_OK)
-        return code;
-    if ((code = check_options(o, c, err)) != AEMS_OK)
-        return code;
+    run_state *st = &s->run;
+    run_ctx *rc = &st->rc;
+    lms_integrator *in = &st->in;
+    const aems_lms_case *c = rc->c;
+    const aems_lms_options *o = rc->o;
+    aems_lms_result *out = rc->res;
     lms_model *m = &s->model;
-    lms_model_init(m, c, &out->tuning);
-    lms_integrator in;
-    if (o->method == AEMS_LMS_TAYLOR)
-        lms_taylor_integrator(&s->taylor, m, o, c->t_end_s, &in);
-    else if ((code = cvode_begin(s, c, o, &in, err)) != AEMS_OK)
-        return code;
-    lms_metrics_begin(&out->metrics, m);
-    run_ctx rc = {.s = s, .in = &in, .c = c, .o = o, .res = out, .last_sample_t = -INFINITY};
-    if (o->a1_dt_s > 0.0) {
-        size_t n = (size_t)floor(c->t_end_s / o->a1_dt_s * (1.0 + 1e-12)) + 1;
-        if (grow((void **)&out->a1_m_per_s2, &out->cap_a1, n, sizeof(double)))
-            return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for %zu a1 samples", n);
-        out->cap_a1 = n; /* the exact count wanted: emit_uniform stops there */
-    }
-    double y[4] = {0.0, 0.0, c->v0_m_per_s, c->v0_m_per_s};
-    double t = 0.0;
-    int f;
-    if (lms_settle(m, y, t, on_event, &rc) != AEMS_OK)
-        return fail(&rc, t, "transitions do not settle", 0, err);
-    lms_metrics_point(&out->metrics, m, t, y);
-    if ((f = restart(&rc, t, y, 1)) != 0)
-        return fail(&rc, t, *in.what, f, err);
-    if (o->record_history && o->output_dt_s <= 0.0)
-        add_sample(&rc, t, y, 0);
-    if (o->a1_dt_s > 0.0) { /* the t = 0 sample */
-        double a1, a2;
-        lms_model_accel(m, y, &a1, &a2);
-        out->a1_m_per_s2[0] = a1;
-        out->n_a1 = rc.next_a1 = 1;
-    }
-    if (o->record_history && o->output_dt_s > 0.0) {
-        add_sample(&rc, t, y, 0);
-        rc.next_out = 1;
-    }
-    int rootsfound[LMS_NG];
-    int crushing[2] = {0, 0}, stopped = 0; /* stop_when_crushing: j has been in Z2 or Z3 */
+    double *y = st->y, t = st->t;
+    int f, rootsfound[LMS_NG], stopped = 0;
     for (;;) {
         double tret = t;
-        int adv = in.advance(in.ctx, &tret, y, rootsfound);
+        int adv = in->advance(in->ctx, &tret, y, rootsfound);
         if (adv < 0) {
-            in.add_stats(in.ctx, &out->stats);
-            return fail(&rc, tret, *in.what, adv, err);
+            in->add_stats(in->ctx, &out->stats);
+            return fail(rc, tret, *in->what, adv, err);
         }
         int n_trans = 0;
         if (adv == LMS_ADV_ROOT) {
@@ -787,9 +764,9 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
                 if (rootsfound[i] && m->roots[i].kind != LMS_R_NONE && m->roots[i].kind < LMS_R_MET_DMAX)
                     n_trans++;
         }
-        if (emit_uniform(&rc, tret, y, n_trans == 0) != 0)
-            return fail(&rc, tret, "interpolation of the samples failed", 0, err);
-        rc.t_last = tret;
+        if (emit_uniform(rc, tret, y, n_trans == 0) != 0)
+            return fail(rc, tret, "interpolation of the samples failed", 0, err);
+        rc->t_last = tret;
         lms_metrics_point(&out->metrics, m, tret, y);
         if (adv == LMS_ADV_ROOT) {
             for (int i = 0; i < LMS_NG; i++)
@@ -799,9 +776,9 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
         }
         if (n_trans) {
             t = tret;
-            in.add_stats(in.ctx, &out->stats);
+            in->add_stats(in->ctx, &out->stats);
             for (int j = 0; j < 2; j++)
-                rc.work[j] = work_at(&rc, j, y);
+                rc->work[j] = work_at(rc, j, y);
             double v1_before = y[2];
             lms_root found[LMS_NG];
             int nf = 0, arrivals = 0;
@@ -812,50 +789,131 @@ int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_l
             for (int i = 0; i < nf; i++) {
                 if (m->sp[found[i].spring].mode != mode0[found[i].spring])
                     continue; /* that spring already changed in this batch */
-                if (lms_fire_root(m, y, t, &found[i], on_event, &rc) == 1)
+                if (lms_fire_root(m, y, t, &found[i], on_event, rc) == 1)
                     arrivals |= 1 << found[i].spring;
             }
             if (arrivals)
-                lms_impact(m, y, t, arrivals, on_event, &rc);
-            if (lms_settle(m, y, t, on_event, &rc) != AEMS_OK)
-                return fail(&rc, t, "transitions do not settle", 0, err);
+                lms_impact(m, y, t, arrivals, on_event, rc);
+            if (lms_settle(m, y, t, on_event, rc) != AEMS_OK)
+                return fail(rc, t, "transitions do not settle", 0, err);
             if (out->stats.events > LMS_MAX_EVENTS)
-                return fail(&rc, t, "more than " LMS_STR(LMS_MAX_EVENTS) " events (chattering)", 0, err);
-            if (rc.oom)
+                return fail(rc, t, "more than " LMS_STR(LMS_MAX_EVENTS) " events (chattering)", 0, err);
+            if (rc->oom)
                 return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for events/history");
-            if (rc.sink_failed)
+            if (rc->sink_failed)
                 return aems_error_set(err, AEMS_EIO, "LMS: the history sink failed at t = %.9g s",
                                       t);
             if (v1_before > 0.0 && y[2] <= 0.0 && isnan(out->metrics.t_v1_zero_s))
                 out->metrics.t_v1_zero_s = t;
             lms_metrics_point(&out->metrics, m, t, y);
-            if ((f = restart(&rc, t, y, 0)) != 0)
-                return fail(&rc, t, *in.what, f, err);
+            if ((f = restart(rc, t, y, 0)) != 0)
+                return fail(rc, t, *in->what, f, err);
             if (o->record_history) /* after restart: the work origin is the new segment's */
-                add_sample(&rc, t, y, 1);
-            if (o->stop_when_crushing) {
+                add_sample(rc, t, y, 1);
+            if (st->stop) {
                 for (int j = 0; j < 2; j++)
-                    crushing[j] |= m->sp[j].mode == AEMS_MODE_Z2 || m->sp[j].mode == AEMS_MODE_Z3;
-                if ((stopped = crushing[0] && crushing[1]))
+                    st->crushing[j] |= m->sp[j].mode == AEMS_MODE_Z2 || m->sp[j].mode == AEMS_MODE_Z3;
+                if (st->crushing[0] && st->crushing[1]) {
+                    if (st->stop == AEMS_LMS_PAUSE_WHEN_CRUSHING) {
+                        st->t = t; /* the loop goes on from here when resumed */
+                        st->paused = 1;
+                        return AEMS_OK;
+                    }
+                    stopped = 1;
                     break;
+                }
             }
             continue;
         }
         if (adv == LMS_ADV_END || tret >= c->t_end_s)
             break;
     }
-    in.add_stats(in.ctx, &out->stats);
+    in->add_stats(in->ctx, &out->stats);
     for (int j = 0; j < 2; j++)
-        rc.work[j] = work_at(&rc, j, y);
-    if (o->record_history && !stopped && rc.last_sample_t < c->t_end_s)
-        add_sample(&rc, c->t_end_s, y, 0);
-    if (rc.oom)
+        rc->work[j] = work_at(rc, j, y);
+    if (o->record_history && !stopped && rc->last_sample_t < c->t_end_s)
+        add_sample(rc, c->t_end_s, y, 0);
+    if (rc->oom)
         return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for events/history");
-    if (rc.sink_failed)
+    if (rc->sink_failed)
         return aems_error_set(err, AEMS_EIO, "LMS: the history sink failed before t_end = %.9g s",
                               c->t_end_s);
-    lms_metrics_end(&out->metrics, m, c, y, rc.work);
+    lms_metrics_end(&out->metrics, m, c, y, rc->work);
     return AEMS_OK;
+}
+
+/* Tune and simulate one case over [0, t_end] (spec "State and motion", "Events", "Metrics"):
+ * set up the integrator (CVODE or the Taylor series), the first samples and the state at
+ * t = 0, then the run loop. */
+int aems_lms_solver_run(aems_lms_solver *s, const aems_lms_case *c, const aems_lms_options *o,
+                        aems_lms_result *out, aems_error *err)
+{
+    int code;
+    run_state *st = &s->run;
+    st->paused = 0; /* a paused run is discarded */
+    out->n_history = out->n_events = out->n_a1 = 0;
+    out->stats = (aems_lms_stats){0};
+    out->a1_dt_s = o->a1_dt_s;
+    if ((code = aems_lms_tune(c, &out->tuning, err)) != AEMS_OK)
+        return code;
+    if ((code = check_options(o, c, err)) != AEMS_OK)
+        return code;
+    lms_model *m = &s->model;
+    lms_model_init(m, c, &out->tuning);
+    lms_integrator *in = &st->in;
+    if (o->method == AEMS_LMS_TAYLOR)
+        lms_taylor_integrator(&s->taylor, m, o, c->t_end_s, in);
+    else if ((code = cvode_begin(s, c, o, in, err)) != AEMS_OK)
+        return code;
+    lms_metrics_begin(&out->metrics, m);
+    st->rc = (run_ctx){.s = s, .in = in, .c = c, .o = o, .res = out, .last_sample_t = -INFINITY};
+    run_ctx *rc = &st->rc;
+    st->stop = o->stop_when_crushing;
+    st->crushing[0] = st->crushing[1] = 0;
+    if (o->a1_dt_s > 0.0) {
+        size_t n = (size_t)floor(c->t_end_s / o->a1_dt_s * (1.0 + 1e-12)) + 1;
+        if (grow((void **)&out->a1_m_per_s2, &out->cap_a1, n, sizeof(double)))
+            return aems_error_set(err, AEMS_ENOMEM, "LMS: out of memory for %zu a1 samples", n);
+        out->cap_a1 = n; /* the exact count wanted: emit_uniform stops there */
+    }
+    double *y = st->y, t = 0.0;
+    y[0] = y[1] = 0.0;
+    y[2] = y[3] = c->v0_m_per_s;
+    int f;
+    if (lms_settle(m, y, t, on_event, rc) != AEMS_OK)
+        return fail(rc, t, "transitions do not settle", 0, err);
+    lms_metrics_point(&out->metrics, m, t, y);
+    if ((f = restart(rc, t, y, 1)) != 0)
+        return fail(rc, t, *in->what, f, err);
+    if (o->record_history && o->output_dt_s <= 0.0)
+        add_sample(rc, t, y, 0);
+    if (o->a1_dt_s > 0.0) { /* the t = 0 sample */
+        double a1, a2;
+        lms_model_accel(m, y, &a1, &a2);
+        out->a1_m_per_s2[0] = a1;
+        out->n_a1 = rc->next_a1 = 1;
+    }
+    if (o->record_history && o->output_dt_s > 0.0) {
+        add_sample(rc, t, y, 0);
+        rc->next_out = 1;
+    }
+    st->t = t;
+    return run_loop(s, err);
+}
+
+int aems_lms_solver_paused(const aems_lms_solver *s)
+{
+    return s->run.paused;
+}
+
+int aems_lms_solver_resume(aems_lms_solver *s, aems_lms_result *out, aems_error *err)
+{
+    run_state *st = &s->run;
+    if (!st->paused || st->rc.res != out)
+        return aems_error_set(err, AEMS_EINVAL, "LMS: no paused run of this result to resume");
+    st->paused = 0;
+    st->stop = 0;
+    return run_loop(s, err);
 }
 
 int aems_lms_simulate(const aems_lms_case *c, const aems_lms_options *o, aems_lms_result *out,
