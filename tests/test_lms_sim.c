@@ -392,6 +392,86 @@ static void test_history(void **state)
     aems_lms_result_free(&r);
 }
 
+/* Two results of the same run are the same bit for bit: metrics, stats, history, events and
+ * the a1 record. */
+static void assert_same_run(const aems_lms_result *a, const aems_lms_result *b)
+{
+    assert_memory_equal(&a->metrics, &b->metrics, sizeof a->metrics);
+    assert_memory_equal(&a->stats, &b->stats, sizeof a->stats);
+    assert_int_equal(a->n_history, b->n_history);
+    assert_memory_equal(a->history, b->history, a->n_history * sizeof *a->history);
+    assert_int_equal(a->n_events, b->n_events);
+    for (size_t i = 0; i < a->n_events; i++) { /* field by field: the struct has padding */
+        const aems_lms_event *x = &a->events[i], *y = &b->events[i];
+        assert_true(x->t_s == y->t_s && x->impact_loss_J == y->impact_loss_J);
+        assert_true(x->spring == y->spring && x->from_mode == y->from_mode &&
+                    x->to_mode == y->to_mode);
+    }
+    assert_int_equal(a->n_a1, b->n_a1);
+    assert_memory_equal(a->a1_m_per_s2, b->a1_m_per_s2, a->n_a1 * sizeof *a->a1_m_per_s2);
+}
+
+/* stop_when_crushing = AEMS_LMS_PAUSE_WHEN_CRUSHING (issue 13 item 5): the run pauses at the
+ * first event after which both springs have crushed, with the part a stopped run gives (same
+ * history), and resumed it is the whole run bit for bit (Taylor and CVODE Adams, history and
+ * a1 samples on); a run on the solver in between discards the pause; a case where one spring
+ * never yields runs to t_end unpaused; resume without a pause is AEMS_EINVAL. */
+static void test_pause_resume(void **state)
+{
+    (void)state;
+    aems_lms_solver *s;
+    assert_int_equal(aems_lms_solver_new(&s, NULL), AEMS_OK);
+    aems_lms_case c, never;
+    aems_lms_case_preliminary(&c, 1.6, 1.2); /* CM2: both springs crush */
+    aems_lms_case_validation(&never);        /* Table 4 to 0.1 s: k1 never yields */
+    never.t_end_s = 0.1;
+    aems_lms_result whole, part, paused;
+    aems_lms_result_init(&whole);
+    aems_lms_result_init(&part);
+    aems_lms_result_init(&paused);
+    aems_error err;
+    const int methods[2] = {AEMS_LMS_TAYLOR, AEMS_LMS_ADAMS};
+    for (int k = 0; k < 2; k++) {
+        aems_lms_options o;
+        aems_lms_options_default(&o);
+        o.method = methods[k];
+        o.output_dt_s = 0.0;
+        o.a1_dt_s = 1e-4;
+        assert_int_equal(aems_lms_solver_run(s, &c, &o, &whole, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_paused(s), 0);
+        aems_lms_options op = o;
+        op.stop_when_crushing = 1;
+        assert_int_equal(aems_lms_solver_run(s, &c, &op, &part, NULL), AEMS_OK);
+        op.stop_when_crushing = AEMS_LMS_PAUSE_WHEN_CRUSHING;
+        assert_int_equal(aems_lms_solver_run(s, &c, &op, &paused, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_paused(s), 1);
+        assert_int_equal(paused.n_history, part.n_history);
+        assert_memory_equal(paused.history, part.history, part.n_history * sizeof *part.history);
+        assert_true(paused.n_history < whole.n_history && paused.n_a1 < whole.n_a1);
+        assert_int_equal(aems_lms_solver_resume(s, &part, &err), AEMS_EINVAL); /* not its run */
+        assert_int_equal(aems_lms_solver_resume(s, &paused, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_paused(s), 0);
+        assert_same_run(&paused, &whole);
+        assert_int_equal(aems_lms_solver_resume(s, &paused, &err), AEMS_EINVAL);
+        assert_non_null(strstr(err.message, "no paused run"));
+        /* another run in between discards the pause */
+        assert_int_equal(aems_lms_solver_run(s, &c, &op, &paused, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_run(s, &c, &o, &part, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_paused(s), 0);
+        assert_int_equal(aems_lms_solver_resume(s, &paused, NULL), AEMS_EINVAL);
+        /* one spring never yields: to t_end, as the unpaused run */
+        assert_int_equal(aems_lms_solver_run(s, &never, &o, &whole, NULL), AEMS_OK);
+        assert_true(isnan(whole.metrics.t_yield_s[0]));
+        assert_int_equal(aems_lms_solver_run(s, &never, &op, &paused, NULL), AEMS_OK);
+        assert_int_equal(aems_lms_solver_paused(s), 0);
+        assert_same_run(&paused, &whole);
+    }
+    aems_lms_result_free(&whole);
+    aems_lms_result_free(&part);
+    aems_lms_result_free(&paused);
+    aems_lms_solver_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -404,6 +484,7 @@ int main(void)
         cmocka_unit_test(test_solver_reuse),
         cmocka_unit_test(test_a1_uniform),
         cmocka_unit_test(test_history),
+        cmocka_unit_test(test_pause_resume),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
