@@ -973,7 +973,7 @@ static void test_crush_sweep_identical(void **state)
                   unsettled, periods[2], periods[3], periods[4],
                   periods[5] + periods[6] + periods[7] + periods[8], periods[0]);
     assert_true(companions > 0);
-    assert_true(warm > 150);         /* the warm start does the work (measured: 181 of 308) */
+    assert_true(warm > 240);         /* the warm start does the work (measured: 263 of 308) */
     /* 1. the choice */
     assert_int_equal(aems_sweep_select(&ref, &cfg.rules, NULL), AEMS_OK);
     assert_true(res.chosen >= 0);

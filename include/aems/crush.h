@@ -316,7 +316,9 @@ int aems_crush_tune_on(aems_lms_solver *solver, aems_lms_result *scratch,
 /* The crush-tuned sweep's rounds (issue 13 item 5), the same as aems_crush_tune_on's with two
  * changes that keep the result within the iteration tolerance of aems_crush_tune_on's:
  * - v_start non-NULL: a warm start (e.g. speeds extrapolated from the settled neighbouring
- *   points), its first round run whole, at most warm_rounds (1 .. cap - 1) rounds. Settled
+ *   points), its first round run whole, warm_rounds (1 .. cap - 1) rounds, and more only
+ *   while the changes shrink by less than 0.7 a round fast enough to settle before the cap
+ *   (slowly contracting rounds near a crash-mode change). Settled
  *   (out->converged 1): the result, settled from that start. Not settled within warm_rounds:
  *   AEMS_OK with out->converged 0 and a result not to be used (the caller starts cold: a
  *   flipping crash mode, a far start).

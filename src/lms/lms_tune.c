@@ -3,7 +3,6 @@
 #include "aems/lms.h"
 
 #include <math.h>
-#include <stdio.h>
 
 /* The paper's preliminary study, Table 2: a case of its own (the sweep's default), not the
  * built-in validation case (aems_design_default): Lc1 = Lc2 = 0.25 m, t_end 0.1 s. */
@@ -45,10 +44,10 @@ int aems_lms_case_check(const aems_lms_case *c, aems_error *err)
                               c->e_restitution);
     for (int j = 0; j < 2; j++) {
         const aems_spring_params *s = &c->spring[j];
-        char name[32];
-        snprintf(name, sizeof name, "lc%d (m)", j + 1);
-        if ((rc = check_positive(s->lc_m, name, err)))
-            return rc;
+        if (!isfinite(s->lc_m) || s->lc_m <= 0.0) /* check_positive's message, named here:
+                                                    * the sweep checks every round's case */
+            return aems_error_set(err, AEMS_EINVAL, "lc%d (m) = %g: must be a finite number > 0",
+                                  j + 1, s->lc_m);
         if (!isfinite(s->p) || !isfinite(s->q) || !(s->p > 0.0) || !(s->p < s->q) ||
             !(s->q < 1.0))
             return aems_error_set(err, AEMS_EINVAL,
