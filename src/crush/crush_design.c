@@ -5,8 +5,8 @@
  * Envelope energy over Lc (eq. 9 rearranged): E = (Lc/2) [q (F̄p − F̄s) + (2 − p) F̄s]. In the
  * crush tuning F̄p,j = Σ n P̄cr(t_i) (eq. 17) and F̄s,j = Σ n Pm,dyn(t_i) (A&J), with each t_i
  * from its share of F̄p,j (eq. 17 inverse), so E is increasing in the one unknown F̄p,j
- * (t_i, P̄cr and Pm all grow with it, and 2 − p − q > 0): it is solved inside the bracket
- * (0, F̄p,max] by secant steps on ln E against ln F̄p (solve_region). */
+ * (t_i, P̄cr and Pm all grow with it, and 2 − p − q > 0): it is solved by bracketing
+ * (Illinois regula falsi on (0, F̄p,max]). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -327,10 +327,6 @@ static int region_limits(region_ctx *x, double *fp_max_out, aems_error *err)
     return AEMS_OK;
 }
 
-/* The exponent of the power law E ~ F̄p^a the root solve's first step assumes (measured on
- * the Table 5 members: a = 1.5-1.7 between F̄p,max and the solution). */
-#define SOLVE_POWER 1.6
-
 /* Solve E(F̄p) = E_j by bracketing on (0, F̄p,max); *sp, *sm and x->t are the region at
  * the solution (its last evaluation). */
 static int solve_region(region_ctx *x, double e_target, double *fp_out, double *sp,
@@ -350,36 +346,36 @@ static int solve_region(region_ctx *x, double e_target, double *fp_out, double *
                               "crush tuning: region %d's tubes absorb at most %.1f J over Lc%d "
                               "%g m at the thickest wall, below E%d = %.1f J",
                               x->region, e_hi, x->region, x->lc, x->region, e_target);
-    /* Secant steps on ln E against ln F̄p, kept inside the bracket [lo, hi] (E(lo) < E_j <=
-     * E(hi), lo = 0 at first): E grows like a power of F̄p (~F̄p^1.6: the walls go with
-     * sqrt(F̄p) through eq. 17, Pm with t^(5/3)), so these points lie nearly on a line and
-     * the steps converge in ~5 evaluations, where regula falsi from (0, F̄p,max] crawled
-     * up from 0 in ~12 (issue 13 item 5). The first step is that power law's; a step that
-     * leaves the bracket (or a flat pair) is a bisection. Stops at |E − E_j| ≤ 1e-14 E_j
-     * or a bracket of 1e-15 F̄p; the last evaluation is at the solution. */
-    double x_prev = log(hi), phi_prev = log(e_hi / e_target);
-    double fp = hi * pow(e_target / e_hi, 1.0 / SOLVE_POWER), fp_done = hi;
+    /* Illinois regula falsi on the bracket [lo, hi] (E(0) = 0, E(hi) ≥ E_j): superlinear
+     * on this smooth increasing function, never leaves the bracket; bisection steps when it
+     * stalls. Stops at |E − E_j| ≤ 1e-14 E_j or a bracket of 1e-15 F̄p. */
+    double g_lo = -e_target, g_hi = e_hi - e_target, fp = hi;
+    int side = 0;
     for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; it++) {
+        double e, w = hi - lo;
+        fp = lo - g_lo * w / (g_hi - g_lo);
         if (!(fp > lo && fp < hi))
             fp = 0.5 * (lo + hi);
-        double e;
         if ((rc = region_energy(x, fp, &e, sp, sm, err)))
             return rc;
-        fp_done = fp;
         double g = e - e_target;
         if (fabs(g) <= 1e-14 * e_target)
             break;
-        if (g < 0)
+        if (g < 0) {
             lo = fp;
-        else
+            g_lo = g;
+            if (side == -1)
+                g_hi *= 0.5;
+            side = -1;
+        } else {
             hi = fp;
-        double xf = log(fp), phi = log(e / e_target);
-        double next = exp(xf - phi * (xf - x_prev) / (phi - phi_prev));
-        x_prev = xf;
-        phi_prev = phi;
-        fp = next;
+            g_hi = g;
+            if (side == 1)
+                g_lo *= 0.5;
+            side = 1;
+        }
     }
-    *fp_out = fp_done;
+    *fp_out = fp;
     return AEMS_OK;
 }
 
@@ -513,8 +509,8 @@ static int warm_goes_on(double dv, double dv_before, int it)
 
 /* The closing-speed rounds from v_start. max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS is a
  * warm start (aems_crush_tune_fast): its first round runs whole and it gives up (converged
- * 0) after max_rounds rounds unless warm_goes_on, without the cycle rule (a flipping mode is the cold start's
- * case). A cycle of 2 .. CRUSH_CYCLE_MAX rounds ends when the newest speeds repeat those of
+ * 0) after max_rounds rounds unless warm_goes_on, without the cycle rule (a flipping mode is
+ * the cold start's case). A cycle of 2 .. CRUSH_CYCLE_MAX rounds ends when the newest speeds repeat those of
  * one period before within cycle_tol (0: bit for bit), with the result the cap's round
  * would give. */
 static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double *v_start,
