@@ -296,7 +296,8 @@ int main(int argc, char **argv)
                 cycles += res.points[i].crush_rounds == AEMS_CRUSH_TUNE_MAX_ITERATIONS;
                 rounds += res.points[i].crush_warm ? (size_t)res.points[i].crush_rounds : 0;
             }
-            printf("  crush starts: %zu warm (%.2f rounds each), %zu cold, %zu of them never settled (cycles of the rounds)\n",
+            printf("  crush starts: %zu warm (%.2f rounds each), %zu cold, %zu of them never "
+                   "settled (cycles of the rounds)\n",
                    warm, warm ? (double)rounds / (double)warm : 0.0, res.n_points - warm, cycles);
         }
         aems_sweep_result_free(&res);

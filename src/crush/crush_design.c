@@ -510,9 +510,9 @@ static int warm_goes_on(double dv, double dv_before, int it)
 /* The closing-speed rounds from v_start. max_rounds < AEMS_CRUSH_TUNE_MAX_ITERATIONS is a
  * warm start (aems_crush_tune_fast): its first round runs whole and it gives up (converged
  * 0) after max_rounds rounds unless warm_goes_on, without the cycle rule (a flipping mode is
- * the cold start's case). A cycle of 2 .. CRUSH_CYCLE_MAX rounds ends when the newest speeds repeat those of
- * one period before within cycle_tol (0: bit for bit), with the result the cap's round
- * would give. */
+ * the cold start's case). A cycle of 2 .. CRUSH_CYCLE_MAX rounds ends when the newest speeds
+ * repeat those of one period before within cycle_tol (0: bit for bit), with the result the
+ * cap's round would give. */
 static int tune_rounds(aems_lms_solver *solver, aems_lms_result *r, const double *v_start,
                        int max_rounds, double cycle_tol, const aems_lms_case *c,
                        const aems_column_input *ci, const aems_crush_design_options *o,

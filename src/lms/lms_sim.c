@@ -31,6 +31,7 @@
 #define LMS_STR2(x) #x
 #define LMS_STR(x) LMS_STR2(x)
 
+/* Everything the event callback and the sampling need during one run. */
 typedef struct run_ctx {
     aems_lms_solver *s;
     const lms_integrator *in;
@@ -266,8 +267,6 @@ static int ensure_method(aems_lms_solver *s, int method, aems_error *err)
     }
     return AEMS_OK;
 }
-
-/* Everything the event callback and the sampling need during one run. */
 
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
